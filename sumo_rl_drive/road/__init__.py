@@ -1,0 +1,1 @@
+"""Road geometry: lanes, offsets, headings, curvature, markings."""
