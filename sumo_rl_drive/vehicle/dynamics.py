@@ -1,0 +1,421 @@
+"""Dynamic single-track (bicycle) model of the ego vehicle, blended to kinematic at low speed.
+
+Pure Python float math (no numpy in the hot loop: for a handful of scalars it is several times
+faster than numpy). One :meth:`VehicleDynamics.step` integrates ``dt`` (0.1 s by default) in
+sub-steps of ``VehicleParams.substep`` (0.01 s) with semi-implicit (symplectic) Euler: velocities
+first, then the pose with the new velocities.
+
+Frame and sign conventions:
+
+* world: x east [m], y north [m], yaw [rad] counter-clockwise from +x;
+* body: longitudinal velocity ``speed`` forward [m/s], ``lateral_velocity`` to the left [m/s],
+  ``yaw_rate`` counter-clockwise [rad/s];
+* controls: ``throttle`` in [−1, 1] (≥ 0 drive, < 0 brake with |throttle|); ``steer`` in [−1, 1]
+  (−1 full left, +1 full right). Positive steer turns **right** = clockwise = negative yaw rate.
+  ``VehicleState.steer_angle`` follows the control's sign (positive = right).
+
+See ``docs/vehicle.md`` for the equations.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from sumo_rl_drive.vehicle.config import VehicleParams
+from sumo_rl_drive.vehicle.geometry import Box2D
+
+__all__ = ["VehicleDynamics", "VehicleState"]
+
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
+
+
+@dataclass(frozen=True, slots=True)
+class VehicleState:
+    """Immutable snapshot of the ego vehicle after a step.
+
+    Attributes:
+        x: CoG x position [m] (east).
+        y: CoG y position [m] (north).
+        yaw: heading [rad], counter-clockwise from +x, wrapped to [−π, π).
+        speed: longitudinal (body-forward) velocity [m/s], never negative.
+        lateral_velocity: body-lateral velocity at the CoG [m/s], positive to the left.
+        yaw_rate: yaw rate [rad/s], positive counter-clockwise (a right turn is negative).
+        steer_angle: current road-wheel angle [rad], positive to the **right** (sign of the
+            steering control).
+        accel_long: body-frame longitudinal acceleration u̇ − v·r [m/s²], mean over the step.
+        accel_lat: body-frame lateral acceleration v̇ + u·r [m/s²] (positive to the left),
+            mean over the step.
+    """
+
+    x: float
+    y: float
+    yaw: float
+    speed: float
+    lateral_velocity: float
+    yaw_rate: float
+    steer_angle: float
+    accel_long: float
+    accel_lat: float
+
+    @property
+    def speed_kmh(self) -> float:
+        """Longitudinal velocity [km/h]."""
+        return self.speed * 3.6
+
+    @property
+    def ground_speed(self) -> float:
+        """Magnitude of the CoG velocity over ground [m/s]."""
+        return math.hypot(self.speed, self.lateral_velocity)
+
+    @property
+    def sideslip(self) -> float:
+        """Vehicle sideslip angle β = atan2(v, u) [rad] (0 at standstill)."""
+        if self.speed == 0.0 and self.lateral_velocity == 0.0:
+            return 0.0
+        return math.atan2(self.lateral_velocity, self.speed)
+
+
+def _check_control(name: str, value: float) -> float:
+    """Return ``value`` as float; raise ValueError if it is not finite or outside [−1, 1]."""
+    try:
+        f = float(value)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be a real number in [-1, 1], got {value!r}") from exc
+    if not math.isfinite(f):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if f < -1.0 or f > 1.0:
+        raise ValueError(f"{name} must lie in [-1, 1], got {value!r}")
+    return f
+
+
+def _check_finite(name: str, value: float) -> float:
+    try:
+        f = float(value)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be a real number, got {value!r}") from exc
+    if not math.isfinite(f):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return f
+
+
+class VehicleDynamics:
+    """Ego-vehicle dynamics: dynamic bicycle model with saturating tyres, blended to kinematic.
+
+    Usage::
+
+        car = VehicleDynamics(VehicleParams())
+        car.reset(x=0.0, y=0.0, yaw=0.0, speed=0.0)
+        state = car.step(throttle=1.0, steer=0.0)  # 0.1 s at full throttle
+
+    The pose (x, y) is that of the centre of gravity; :meth:`footprint` gives the body box.
+    """
+
+    __slots__ = (
+        "_ax",
+        "_c",
+        "_delta",
+        "_params",
+        "_r",
+        "_state",
+        "_u",
+        "_v",
+        "_x",
+        "_y",
+        "_yaw",
+    )
+
+    def __init__(self, params: VehicleParams | None = None) -> None:
+        """Build the model; ``params`` defaults to :class:`VehicleParams` ()."""
+        p = params if params is not None else VehicleParams()
+        self._params = p
+        m = p.mass
+        g = p.gravity
+        mg = m * g
+        lf = p.cog_to_front_axle
+        lr = p.cog_to_rear_axle
+        wb = p.wheelbase
+        self._c = (
+            1.0 / m,  # 0 inv_m
+            1.0 / p.yaw_inertia,  # 1 inv_iz
+            lf,  # 2
+            lr,  # 3
+            1.0 / wb,  # 4 inv_L
+            mg,  # 5
+            1.0 / mg,  # 6
+            mg * lr / wb,  # 7 static front load
+            m * p.cog_height / wb,  # 8 load transfer per (m/s²)
+            p.max_power,  # 9
+            p.max_drive_force,  # 10
+            p.drive_split_front,  # 11
+            p.max_speed,  # 12
+            m * p.max_brake_deceleration,  # 13 nominal full-brake force
+            0.5 * p.air_density * p.drag_coefficient * p.frontal_area,  # 14
+            p.rolling_resistance * mg,  # 15
+            p.friction_coefficient,  # 16
+            p.tyre_b_front,  # 17
+            p.tyre_b_rear,  # 18
+            p.tyre_c,  # 19
+            p.tyre_e,  # 20
+            p.max_steer_angle,  # 21
+            p.max_steer_rate,  # 22
+            p.kinematic_blend_low,  # 23
+            1.0 / (p.kinematic_blend_high - p.kinematic_blend_low),  # 24
+            p.substep,  # 25
+        )
+        self._x = self._y = self._yaw = 0.0
+        self._u = self._v = self._r = self._delta = self._ax = 0.0
+        self._state = self._make_state(0.0, 0.0)
+
+    # ------------------------------------------------------------------------------------------
+    @property
+    def params(self) -> VehicleParams:
+        """The model's parameters."""
+        return self._params
+
+    @property
+    def state(self) -> VehicleState:
+        """The current state (after the last :meth:`reset` or :meth:`step`)."""
+        return self._state
+
+    def _make_state(self, accel_long: float, accel_lat: float) -> VehicleState:
+        return VehicleState(
+            self._x,
+            self._y,
+            self._yaw,
+            self._u,
+            self._v,
+            self._r,
+            -self._delta,
+            accel_long,
+            accel_lat,
+        )
+
+    def reset(self, x: float, y: float, yaw: float, speed: float = 0.0) -> VehicleState:
+        """Place the car at CoG position (x, y) [m], heading yaw [rad], driving straight.
+
+        Args:
+            x: CoG x [m].
+            y: CoG y [m].
+            yaw: heading [rad], counter-clockwise from +x.
+            speed: initial longitudinal velocity [m/s], ≥ 0.
+
+        Lateral velocity, yaw rate, steering angle and accelerations start at 0.
+        """
+        x = _check_finite("x", x)
+        y = _check_finite("y", y)
+        yaw = _check_finite("yaw", yaw)
+        speed = _check_finite("speed", speed)
+        if speed < 0.0:
+            raise ValueError(f"speed must be >= 0 (no reverse), got {speed!r}")
+        self._x, self._y = x, y
+        self._yaw = (yaw + _PI) % _TWO_PI - _PI
+        self._u = speed
+        self._v = self._r = self._delta = self._ax = 0.0
+        self._state = self._make_state(0.0, 0.0)
+        return self._state
+
+    def footprint(self) -> Box2D:
+        """The body's bounding box at the current pose (centre, yaw, length, width) [m, rad]."""
+        p = self._params
+        off = p.cog_to_body_centre
+        return Box2D(
+            self._x + off * math.cos(self._yaw),
+            self._y + off * math.sin(self._yaw),
+            self._yaw,
+            p.length,
+            p.width,
+        )
+
+    # ------------------------------------------------------------------------------------------
+    def step(self, throttle: float, steer: float, dt: float = 0.1) -> VehicleState:
+        """Advance the model by ``dt`` seconds under constant controls.
+
+        Args:
+            throttle: unified pedal in [−1, 1]: ≥ 0 drive (fraction of available force),
+                < 0 brake with |throttle| (fraction of the full-brake force).
+            steer: steering in [−1, 1]: −1 full left, +1 full right. It sets the target
+                road-wheel angle ``steer · max_steer_angle``, reached at ``max_steer_rate``.
+            dt: step length [s], in (0, 1].
+
+        Returns:
+            The new :class:`VehicleState` (also available as :attr:`state`).
+
+        Raises:
+            ValueError: a control is NaN/inf or outside [−1, 1], or ``dt`` is invalid.
+        """
+        a_cmd = _check_control("throttle", throttle)
+        s_cmd = _check_control("steer", steer)
+        dt = _check_finite("dt", dt)
+        if dt <= 0.0 or dt > 1.0:
+            raise ValueError(f"dt must lie in (0, 1] s, got {dt!r}")
+        (
+            inv_m,
+            inv_iz,
+            lf,
+            lr,
+            inv_wb,
+            mg,
+            inv_mg,
+            fzf0,
+            k_transfer,
+            p_max,
+            f_max,
+            split_f,
+            v_max,
+            f_brake_full,
+            c_drag,
+            f_roll,
+            mu,
+            b_f,
+            b_r,
+            c_shape,
+            e_curv,
+            delta_max,
+            delta_rate,
+            v_lo,
+            inv_blend,
+            h_nom,
+        ) = self._c
+        n = max(1, math.ceil(dt / h_nom - 1e-9))
+        h = dt / n
+        inv_h = 1.0 / h
+
+        thr = a_cmd if a_cmd > 0.0 else 0.0
+        f_brake = -a_cmd * f_brake_full if a_cmd < 0.0 else 0.0
+        delta_target = -s_cmd * delta_max  # internal road-wheel angle: counter-clockwise positive
+        d_step = delta_rate * h
+        split_r = 1.0 - split_f
+        fz_min = 0.05 * mg
+        fz_max = mg - fz_min
+        dv_lim = mu * mg * inv_m  # friction-limited lateral acceleration [m/s²]
+        dr_lim = mu * mg * (lf if lf > lr else lr) * inv_iz  # friction-limited yaw accel [rad/s²]
+
+        atan = math.atan
+        atan2 = math.atan2
+        sin = math.sin
+        cos = math.cos
+        sqrt = math.sqrt
+
+        x, y, yaw = self._x, self._y, self._yaw
+        u, v, r = self._u, self._v, self._r
+        delta, ax = self._delta, self._ax
+        sum_ax = 0.0
+        sum_ay = 0.0
+
+        for _ in range(n):
+            # steering actuator: first-order position servo with a rate limit
+            dd = delta_target - delta
+            if dd > d_step:
+                dd = d_step
+            elif dd < -d_step:
+                dd = -d_step
+            delta += dd
+
+            # drive force: torque-limited, then power-limited, faded out at the speed limit
+            if thr > 0.0 and u < v_max:
+                f_av = f_max if u * f_max <= p_max else p_max / u
+                if v_max - u < 1.0:
+                    f_av *= v_max - u
+                f_drive = thr * f_av
+            else:
+                f_drive = 0.0
+
+            # axle loads with longitudinal load transfer (from the previous sub-step's ax)
+            fzf = fzf0 - k_transfer * ax
+            if fzf < fz_min:
+                fzf = fz_min
+            elif fzf > fz_max:
+                fzf = fz_max
+            fzr = mg - fzf
+            muf = mu * fzf
+            mur = mu * fzr
+
+            # longitudinal tyre forces; brakes act only while rolling forward, distributed in
+            # proportion to axle load (ideal EBD); each axle limited to μ·F_z (ABS / TC).
+            # At rest the rolling resistance holds the car until the drive force exceeds it
+            # (the clamp at u = 0 below), so a tiny throttle does not make it creep.
+            if u > 0.0:
+                fxf = split_f * f_drive - f_brake * fzf * inv_mg
+                fxr = split_r * f_drive - f_brake * fzr * inv_mg
+            else:
+                fxf = split_f * f_drive
+                fxr = split_r * f_drive
+            f_res = c_drag * u * u + f_roll
+            if fxf > muf:
+                fxf = muf
+            elif fxf < -muf:
+                fxf = -muf
+            if fxr > mur:
+                fxr = mur
+            elif fxr < -mur:
+                fxr = -mur
+
+            # blend weight: 0 = kinematic, 1 = dynamic
+            w = (sqrt(u * u + v * v) - v_lo) * inv_blend
+            if w >= 1.0:
+                w = 1.0
+            elif w <= 0.0:
+                w = 0.0
+
+            if w > 0.0:
+                # slip angles and magic-formula lateral forces, derated by the friction circle
+                alpha_f = delta - atan2(v + lf * r, u)
+                alpha_r = -atan2(v - lr * r, u)
+                dyf = muf * muf - fxf * fxf
+                dyr = mur * mur - fxr * fxr
+                dyf = sqrt(dyf) if dyf > 0.0 else 0.0
+                dyr = sqrt(dyr) if dyr > 0.0 else 0.0
+                bx = b_f * alpha_f
+                fyf = dyf * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
+                bx = b_r * alpha_r
+                fyr = dyr * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
+                cd = cos(delta)
+                sd = sin(delta)
+                fy_front = fyf * cd + fxf * sd
+                du = (fxf * cd - fyf * sd + fxr - f_res) * inv_m + v * r
+                dv = (fy_front + fyr) * inv_m - u * r
+                dr = (lf * fy_front - lr * fyr) * inv_iz
+                if w < 1.0:
+                    t = math.tan(delta) * inv_wb
+                    dv_k = (u * lr * t - v) * inv_h
+                    dr_k = (u * t - r) * inv_h
+                    dv_k = dv_lim if dv_k > dv_lim else (-dv_lim if dv_k < -dv_lim else dv_k)
+                    dr_k = dr_lim if dr_k > dr_lim else (-dr_lim if dr_k < -dr_lim else dr_k)
+                    wk = 1.0 - w
+                    du = w * du + wk * (fxf + fxr - f_res) * inv_m
+                    dv = w * dv + wk * dv_k
+                    dr = w * dr + wk * dr_k
+            else:
+                # kinematic bicycle: v and r are driven onto u·l_r·tanδ/L and u·tanδ/L within one
+                # sub-step, at no more than the friction-limited accelerations
+                t = math.tan(delta) * inv_wb
+                du = (fxf + fxr - f_res) * inv_m
+                dv = (u * lr * t - v) * inv_h
+                dr = (u * t - r) * inv_h
+                dv = dv_lim if dv > dv_lim else (-dv_lim if dv < -dv_lim else dv)
+                dr = dr_lim if dr > dr_lim else (-dr_lim if dr < -dr_lim else dr)
+
+            # semi-implicit Euler: velocities, then the pose with the new velocities
+            u_new = u + h * du
+            if u_new < 0.0:
+                u_new = 0.0  # brakes and resistances stop the car; there is no reverse
+            v_new = v + h * dv
+            r_new = r + h * dr
+            ax = (u_new - u) * inv_h - v * r
+            sum_ax += ax
+            sum_ay += (v_new - v) * inv_h + u * r
+            u, v, r = u_new, v_new, r_new
+            yaw += h * r
+            c = cos(yaw)
+            s = sin(yaw)
+            x += h * (u * c - v * s)
+            y += h * (u * s + v * c)
+
+        self._x, self._y = x, y
+        self._yaw = (yaw + _PI) % _TWO_PI - _PI
+        self._u, self._v, self._r = u, v, r
+        self._delta, self._ax = delta, ax
+        self._state = VehicleState(x, y, self._yaw, u, v, r, -delta, sum_ax / n, sum_ay / n)
+        return self._state
