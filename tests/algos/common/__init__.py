@@ -1,0 +1,1 @@
+"""Tests of sumo_rl_drive.algos."""
