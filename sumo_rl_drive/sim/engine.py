@@ -1,0 +1,300 @@
+"""The object that owns libsumo in the process where the simulation runs.
+
+:class:`SumoEngine` is what :class:`~sumo_rl_drive.sim.session.SumoSession` drives, either in
+this process or inside a worker process (then through a proxy with the same methods). Its
+methods take and return plain, picklable values so that both work alike.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from sumo_rl_drive.sim.config import (
+    FrontVehicleConfig,
+    ObstacleConfig,
+    SessionConfig,
+    TrafficConfig,
+)
+from sumo_rl_drive.sim.errors import SumoSessionError, UnknownIdError
+from sumo_rl_drive.sim.front_vehicle import FrontVehicle
+from sumo_rl_drive.sim.netfile import check_network_file
+from sumo_rl_drive.sim.neighbours import Neighbours, NeighbourQuery
+from sumo_rl_drive.sim.obstacles import Obstacles
+from sumo_rl_drive.sim.routing import Router
+from sumo_rl_drive.sim.seeding import EpisodeSeeds
+from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
+from sumo_rl_drive.sim.topology import Topology
+from sumo_rl_drive.sim.traffic import BackgroundTraffic
+
+
+@dataclass(frozen=True)
+class StepReport:
+    """What happened in one simulation step."""
+
+    time: float  # simulation time after the step [s]
+    teleports: int  # vehicles that started a teleport this step
+    collisions: tuple[tuple[str, str, str], ...]  # (collider, victim, type) reported by SUMO
+    arrived: tuple[str, ...]  # vehicles that left the simulation
+
+
+@dataclass
+class EpisodeCounters:
+    steps: int = 0
+    teleports: int = 0
+    collisions: int = 0
+    extra: dict[str, int] = field(default_factory=dict)
+
+
+def sumo_args(config: SessionConfig, seed: int) -> list[str]:
+    """The SUMO command line (without the binary name) for a session."""
+    args = [
+        "-n",
+        str(config.network),
+        "--step-length",
+        f"{config.step_length}",
+        "--seed",
+        str(seed),
+        "--no-step-log",
+        "true",
+        "--no-warnings",
+        "true",
+        "--collision.action",
+        "warn",
+        "--collision.check-junctions",
+        "true" if config.collision_check_junctions else "false",
+        "--time-to-teleport",
+        f"{config.time_to_teleport}",
+        "--max-depart-delay",
+        "2",
+        "--default.action-step-length",
+        f"{config.step_length}",
+    ]
+    if config.lateral_resolution is not None:
+        args += ["--lateral-resolution", f"{config.lateral_resolution}"]
+    if config.route_files:
+        args += ["-r", ",".join(str(p) for p in config.route_files)]
+    if config.additional_files:
+        args += ["-a", ",".join(str(p) for p in config.additional_files)]
+    args += list(config.extra_args)
+    return args
+
+
+class SumoEngine:
+    """libsumo, the network topology, and the traffic components of one simulation.
+
+    Lifecycle: :meth:`start` once, :meth:`reset` at each episode start, :meth:`step` per step,
+    :meth:`close` at the end. Components (``traffic``, ``router``, per-ego ``front`` vehicles
+    and ``obstacles``) are plain attributes; through a worker proxy they are reached the same
+    way (``engine.traffic.count()``).
+    """
+
+    def __init__(self) -> None:
+        self.api: Any = None
+        self.config: SessionConfig | None = None
+        self.topology: Topology | None = None
+        self.traffic: BackgroundTraffic | None = None
+        self.router: Router | None = None
+        self.front: dict[str, FrontVehicle] = {}
+        self.obstacles: dict[str, Obstacles] = {}
+        self.neighbours = NeighbourQuery(None)
+        self.seeds = EpisodeSeeds(0)
+        self.counters = EpisodeCounters()
+        self._egos: tuple[str, ...] = ()
+        self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
+        self._front_config: dict[str, FrontVehicleConfig] = {}
+        self._obstacle_config: dict[str, ObstacleConfig] = {}
+
+    # ------------------------------------------------------------------ lifecycle
+    def start(self, config: SessionConfig, seed: int = 0) -> None:
+        """Load SUMO with ``config``; ``seed`` seeds SUMO and every component."""
+        check_network_file(Path(config.network))
+        for f in (*config.route_files, *config.additional_files):
+            if not Path(f).is_file():
+                raise SumoSessionError(f"SUMO input file not found: {f}")
+        ensure_sumo_home_env()
+        self.api = importlib.import_module("libsumo")
+        self.config = config
+        self.seeds = EpisodeSeeds(seed)
+        try:
+            self.api.start(["sumo", *sumo_args(config, self.seeds.sumo_seed)])
+        except self.api.TraCIException as exc:  # pragma: no cover - message depends on SUMO
+            raise SumoSessionError(f"SUMO could not load {config.network}: {exc}") from exc
+        self.topology = Topology.read(self.api)
+        if not self.topology.edges:
+            self.close()
+            raise SumoSessionError(f"network {config.network} has no edges")
+        self.router = Router(self.api, self.topology)
+        self.traffic = BackgroundTraffic(self.api, self.topology)
+        self.neighbours = NeighbourQuery(self.api)
+        self._begin_episode()
+
+    def reset(self, seed: int | None = None) -> None:
+        """Reload the simulation (time 0, no vehicles, SUMO re-seeded) and restart components.
+
+        Reloading (``libsumo.load``) was measured the fastest way to a clean state that also
+        re-seeds SUMO: see docs/simulation.md.
+        """
+        self._require()
+        assert self.config is not None
+        self.seeds = EpisodeSeeds(self.seeds.next_seed() if seed is None else seed)
+        self.api.load(sumo_args(self.config, self.seeds.sumo_seed))
+        self.neighbours = NeighbourQuery(self.api)
+        self._begin_episode()
+
+    def _begin_episode(self) -> None:
+        assert self.traffic is not None and self.topology is not None
+        self.counters = EpisodeCounters()
+        self.front = {}
+        self.obstacles = {}
+        self._egos = ()
+        self.traffic.configure(self._traffic_config)
+        self.traffic.reset(self.seeds.rng("traffic"), ())
+
+    def close(self) -> None:
+        if self.api is not None:
+            try:
+                self.api.close()
+            except Exception:  # noqa: BLE001 - closing a dead simulation must not raise
+                pass
+        self.api = None
+
+    def _require(self) -> None:
+        if self.api is None:
+            raise SumoSessionError("the SUMO session is not started (or already closed)")
+
+    # ------------------------------------------------------------------ configuration
+    def configure_traffic(self, config: TrafficConfig) -> None:
+        """Background traffic from now on (vehicles are added or dropped over the next steps)."""
+        self._traffic_config = config
+        assert self.traffic is not None
+        self.traffic.configure(config)
+
+    def populate_traffic(self) -> int:
+        """Insert background vehicles up to the configured number now; returns the count."""
+        assert self.traffic is not None
+        self.traffic.set_egos(self._egos)
+        self.traffic._fill(limit=None)
+        return self.traffic.count()
+
+    def add_vehicle(
+        self,
+        vid: str,
+        edges: list[str],
+        lane: int = 0,
+        pos: float = 0.0,
+        speed: float = 0.0,
+        vtype: str = "DEFAULT_VEHTYPE",
+        ego: bool = False,
+    ) -> None:
+        """Insert a vehicle now on the first of ``edges``; ``ego=True`` makes it an ego.
+
+        Egos get front-vehicle and obstacle controllers and keep background traffic away at
+        insertion.
+        """
+        self._require()
+        assert self.topology is not None
+        for e in edges:
+            self.topology.edge(e)
+        info = self.topology.edge(edges[0])
+        if not 0 <= lane < len(info.lanes):
+            raise UnknownIdError("lane", f"{edges[0]}_{lane}", self.topology.lanes, "the network")
+        rid = f"route.{vid}"
+        self.api.route.add(rid, edges)
+        self.api.vehicle.add(
+            vid,
+            rid,
+            typeID=vtype,
+            depart="now",
+            departLane=str(lane),
+            departPos=f"{pos:.3f}",
+            departSpeed=f"{speed:.3f}",
+        )
+        if ego:
+            self._egos = (*self._egos, vid)
+            assert self.traffic is not None
+            self.traffic.set_egos(self._egos)
+            front = FrontVehicle(self.api, self.topology, vid)
+            front.configure(self._front_config.get(vid, FrontVehicleConfig()))
+            self.front[vid] = front
+            obstacles = Obstacles(self.api, self.topology, vid)
+            obstacles.configure(self._obstacle_config.get(vid, ObstacleConfig()))
+            self.obstacles[vid] = obstacles
+
+    def configure_front_vehicle(self, ego: str, config: FrontVehicleConfig) -> None:
+        """Front-vehicle behaviour for ``ego`` (applies at once and after later resets)."""
+        self._front_config[ego] = config
+        if ego in self.front:
+            self.front[ego].configure(config)
+
+    def configure_obstacles(self, ego: str, config: ObstacleConfig) -> None:
+        """Obstacle placement for ``ego`` (applies at once and after later resets)."""
+        self._obstacle_config[ego] = config
+        if ego in self.obstacles:
+            self.obstacles[ego].configure(config)
+
+    def start_controllers(self) -> None:
+        """Start the front-vehicle and obstacle controllers of the egos added this episode.
+
+        Call after the egos are in the simulation (one step after ``add_vehicle``).
+        """
+        for ego in self._egos:
+            self.front[ego].reset(self.seeds.rng(f"front.{ego}"))
+            self.obstacles[ego].reset(self.seeds.rng(f"obstacles.{ego}"))
+
+    # ------------------------------------------------------------------ stepping
+    def step(self) -> StepReport:
+        """Advance one step and update traffic, front vehicles and obstacles."""
+        api = self.api
+        api.simulationStep()
+        teleports = api.simulation.getStartingTeleportNumber()
+        collisions = tuple(
+            (c.collider, c.victim, c.type) for c in api.simulation.getCollisions()
+        )
+        arrived = tuple(api.simulation.getArrivedIDList())
+        assert self.traffic is not None
+        self.traffic.after_step(arrived)
+        for front in self.front.values():
+            front.after_step()
+        for obstacles in self.obstacles.values():
+            obstacles.after_step()
+        c = self.counters
+        c.steps += 1
+        c.teleports += teleports
+        c.collisions += len(collisions)
+        return StepReport(api.simulation.getTime(), teleports, collisions, arrived)
+
+    def run(self, steps: int) -> EpisodeCounters:
+        """Advance ``steps`` steps; returns the episode counters."""
+        for _ in range(steps):
+            self.step()
+        return self.counters
+
+    # ------------------------------------------------------------------ queries
+    def sim_time(self) -> float:
+        return float(self.api.simulation.getTime())
+
+    def vehicle_ids(self) -> list[str]:
+        return list(self.api.vehicle.getIDList())
+
+    def get_topology(self) -> Topology:
+        assert self.topology is not None
+        return self.topology
+
+    def nearby(self, vid: str, radius: float = 100.0) -> Neighbours:
+        """Vehicles within ``radius`` [m] of ``vid`` on its level (an overpass separates)."""
+        return self.neighbours.query(vid, radius)
+
+    def call(self, domain: str, function: str, *args: Any) -> Any:
+        """A raw libsumo call, e.g. ``call("vehicle", "getSpeed", "ego")``."""
+        self._require()
+        target = getattr(self.api, domain) if domain else self.api
+        result = getattr(target, function)(*args)
+        if hasattr(result, "edges") and hasattr(result, "travelTime"):  # a TraCIStage
+            return {"edges": list(result.edges), "length": result.length}
+        return result
+
+    def ping(self) -> str:
+        return "pong"

@@ -1,0 +1,137 @@
+"""Vehicles around a vehicle, on the same level: a context subscription filtered by height.
+
+libsumo's context subscriptions are 2-D: at an overpass they return the vehicles on the road
+below too. Those are dropped by comparing heights: a vehicle counts as on the same level when
+its height differs by less than ``LEVEL_TOLERANCE`` plus the rise a ramp of ``MAX_GRADE`` makes
+over the horizontal distance between the two.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+LEVEL_TOLERANCE = 3.0  # [m]
+MAX_GRADE = 0.07  # steepest ramp expected [-]
+
+_VARS: tuple[int, ...] = ()
+
+
+def _vars(api: Any) -> tuple[int, ...]:
+    global _VARS
+    if not _VARS:
+        tc = api.constants
+        _VARS = (
+            tc.VAR_POSITION3D,
+            tc.VAR_ANGLE,
+            tc.VAR_LENGTH,
+            tc.VAR_WIDTH,
+            tc.VAR_SPEED,
+            tc.VAR_TYPE,
+        )
+    return _VARS
+
+
+@dataclass(frozen=True)
+class Neighbours:
+    """Vehicles near an ego (the ego itself excluded), as arrays in one order.
+
+    Positions are SUMO's reference point: the front-bumper centre [m]; angles in SUMO's
+    convention [deg] (0 = north, clockwise).
+    """
+
+    ids: tuple[str, ...]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    z: NDArray[np.float64]
+    angle: NDArray[np.float64]
+    length: NDArray[np.float64]
+    width: NDArray[np.float64]
+    speed: NDArray[np.float64]
+    types: tuple[str, ...]
+    other_level: tuple[str, ...]  # vehicles in range but on another level (for diagnostics)
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+
+def same_level(dz: NDArray[np.float64], horizontal: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Whether height differences ``dz`` [m] at ``horizontal`` distances [m] are one level."""
+    return np.abs(dz) < LEVEL_TOLERANCE + MAX_GRADE * horizontal
+
+
+class NeighbourQuery:
+    """Keeps one context subscription per queried vehicle (renewed after a reload)."""
+
+    def __init__(self, api: Any) -> None:
+        self.api = api
+        self._radius: dict[str, float] = {}
+
+    def query(self, vid: str, radius: float) -> Neighbours:
+        api = self.api
+        if self._radius.get(vid) != radius:
+            tc = api.constants
+            api.vehicle.subscribeContext(vid, tc.CMD_GET_VEHICLE_VARIABLE, radius, _vars(api))
+            self._radius[vid] = radius
+        results = api.vehicle.getContextSubscriptionResults(vid)
+        if not results:
+            # a subscription made this step is filled at the next step; read directly once
+            results = {
+                other: {
+                    v: _direct(api, other, v)
+                    for v in _vars(api)
+                }
+                for other in api.vehicle.getIDList()
+                if _within(api, vid, other, radius)
+            }
+        return _assemble(api, vid, results)
+
+
+def _within(api: Any, vid: str, other: str, radius: float) -> bool:
+    ax, ay = api.vehicle.getPosition(vid)
+    bx, by = api.vehicle.getPosition(other)
+    return bool(np.hypot(ax - bx, ay - by) <= radius)
+
+
+def _direct(api: Any, vid: str, var: int) -> Any:
+    tc = api.constants
+    getter = {
+        tc.VAR_POSITION3D: api.vehicle.getPosition3D,
+        tc.VAR_ANGLE: api.vehicle.getAngle,
+        tc.VAR_LENGTH: api.vehicle.getLength,
+        tc.VAR_WIDTH: api.vehicle.getWidth,
+        tc.VAR_SPEED: api.vehicle.getSpeed,
+        tc.VAR_TYPE: api.vehicle.getTypeID,
+    }[var]
+    return getter(vid)
+
+
+def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbours:
+    tc = api.constants
+    ego = results.get(vid)
+    ex, ey, ez = ego[tc.VAR_POSITION3D] if ego else api.vehicle.getPosition3D(vid)
+    others = sorted(k for k in results if k != vid)
+    pos = np.array([results[k][tc.VAR_POSITION3D] for k in others], dtype=float).reshape(-1, 3)
+    horizontal = np.hypot(pos[:, 0] - ex, pos[:, 1] - ey)
+    keep = same_level(pos[:, 2] - ez, horizontal)
+    kept = [k for k, m in zip(others, keep, strict=True) if m]
+    dropped = tuple(k for k, m in zip(others, keep, strict=True) if not m)
+
+    def arr(var: int) -> NDArray[np.float64]:
+        return np.array([results[k][var] for k in kept], dtype=float)
+
+    return Neighbours(
+        ids=tuple(kept),
+        x=pos[keep, 0],
+        y=pos[keep, 1],
+        z=pos[keep, 2],
+        angle=arr(tc.VAR_ANGLE),
+        length=arr(tc.VAR_LENGTH),
+        width=arr(tc.VAR_WIDTH),
+        speed=arr(tc.VAR_SPEED),
+        types=tuple(results[k][tc.VAR_TYPE] for k in kept),
+        other_level=dropped,
+    )

@@ -1,0 +1,135 @@
+"""Static obstacles placed ahead of the ego in its lane and removed once passed."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sumo_rl_drive.sim.config import ObstacleConfig
+from sumo_rl_drive.sim.topology import Topology, follow_lane
+
+OBSTACLE_TYPE = "srd_obstacle"
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """A placed obstacle: SUMO id, lane, front-bumper position on the lane [m]."""
+
+    id: str
+    lane: str
+    pos: float
+    x: float  # body centre [m]
+    y: float  # body centre [m]
+
+
+class Obstacles:
+    """Places stationary vehicles (SUMO type ``srd_obstacle``) ahead of one ego.
+
+    An obstacle is a SUMO vehicle held at speed 0 with lane changes off, so background traffic
+    queues behind it or changes lanes around it. It is removed once the ego is
+    ``remove_behind`` metres past it.
+    """
+
+    def __init__(self, api: Any, topology: Topology, ego: str) -> None:
+        self.api = api
+        self.topo = topology
+        self.ego = ego
+        self.config = ObstacleConfig()
+        self.rng = np.random.default_rng(0)
+        self.active: dict[str, Obstacle] = {}
+        self.placed = 0
+        self.removed = 0
+        self._counter = 0
+
+    def configure(self, config: ObstacleConfig) -> None:
+        self.config = config
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self.active = {}
+        self.placed = 0
+        self.removed = 0
+        self._counter = 0
+
+    def obstacles(self) -> list[Obstacle]:
+        return [self.active[k] for k in sorted(self.active)]
+
+    def after_step(self) -> None:
+        veh = self.api.vehicle
+        if self.ego not in veh.getIDList():
+            return
+        ex, ey = veh.getPosition(self.ego)
+        yaw = np.radians(90.0 - veh.getAngle(self.ego))
+        heading = np.array([np.cos(yaw), np.sin(yaw)])
+        for oid, obs in list(self.active.items()):
+            ahead = float(np.dot(np.array([obs.x - ex, obs.y - ey]), heading))
+            if ahead < -self.config.remove_behind - self.config.length:
+                self._remove(oid)
+            else:
+                veh.setSpeed(oid, 0.0)
+        rate = self.config.rate
+        if (
+            rate > 0
+            and len(self.active) < self.config.max_active
+            and self.rng.random() < rate * self.api.simulation.getDeltaT()
+        ):
+            self.place()
+
+    def place(self, distance: float | None = None) -> Obstacle | None:
+        """Put an obstacle ``distance`` [m] ahead of the ego (default: drawn) in its lane."""
+        veh = self.api.vehicle
+        lane = veh.getLaneID(self.ego)
+        if lane not in self.topo.lanes:
+            return None
+        if distance is None:
+            distance = float(self.rng.uniform(*self.config.distance_range))
+        spot = follow_lane(self.topo, lane, veh.getLanePosition(self.ego), distance)
+        if spot is None:
+            return None
+        lane_id, pos, _ = spot
+        info = self.topo.lanes[lane_id]
+        pos = min(max(pos + self.config.length / 2, self.config.length), info.length)
+        x, y = self.api.simulation.convert2D(info.edge, pos - self.config.length / 2, info.index)
+        for other in self.active.values():
+            if np.hypot(other.x - x, other.y - y) < self.config.min_gap:
+                return None
+        self._ensure_type()
+        oid = f"obstacle.{self.ego}.{self._counter}"
+        self._counter += 1
+        rid = f"{oid}.route"
+        self.api.route.add(rid, [info.edge])
+        veh.add(
+            oid,
+            rid,
+            typeID=OBSTACLE_TYPE,
+            depart="now",
+            departLane=str(info.index),
+            departPos=f"{pos:.3f}",
+            departSpeed="0",
+        )
+        veh.moveTo(oid, lane_id, pos)  # insert now, without insertion checks
+        veh.setSpeedMode(oid, 0)
+        veh.setLaneChangeMode(oid, 0)
+        veh.setSpeed(oid, 0.0)
+        obs = Obstacle(oid, lane_id, pos, float(x), float(y))
+        self.active[oid] = obs
+        self.placed += 1
+        return obs
+
+    def _remove(self, oid: str) -> None:
+        try:
+            self.api.vehicle.remove(oid)
+        except self.api.TraCIException:
+            pass
+        self.active.pop(oid, None)
+        self.removed += 1
+
+    def _ensure_type(self) -> None:
+        vt = self.api.vehicletype
+        if OBSTACLE_TYPE not in vt.getIDList():
+            vt.copy("DEFAULT_VEHTYPE", OBSTACLE_TYPE)
+            vt.setColor(OBSTACLE_TYPE, (200, 30, 30, 255))
+        vt.setLength(OBSTACLE_TYPE, self.config.length)
+        vt.setWidth(OBSTACLE_TYPE, self.config.width)

@@ -1,0 +1,158 @@
+"""SumoSession: the one object that owns a libsumo simulation.
+
+libsumo runs one simulation per process and a second ``libsumo.start`` silently replaces the
+first. A session therefore claims this process's libsumo slot; a second live session in the
+same process (a training env and an evaluation env, say) runs its simulation in a worker
+process instead (``isolation="auto"``, the default), or fails with a clear error
+(``isolation="inprocess"``). Both kinds expose the same :class:`SumoEngine` methods through
+``session.engine``.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from pathlib import Path
+from typing import Any, cast
+
+from sumo_rl_drive.sim.config import SessionConfig
+from sumo_rl_drive.sim.engine import SumoEngine
+from sumo_rl_drive.sim.errors import SumoSessionError
+from sumo_rl_drive.sim.netfile import resolve_network
+from sumo_rl_drive.sim.worker import EngineWorker
+
+_slot_lock = threading.Lock()
+_slot_owner: int | None = None  # id() of the session holding this process's libsumo
+_slot_pid: int | None = None
+
+
+def _claim(session: SumoSession) -> bool:
+    global _slot_owner, _slot_pid
+    with _slot_lock:
+        if _slot_owner is not None and _slot_pid == os.getpid():
+            return False
+        _slot_owner, _slot_pid = id(session), os.getpid()
+        return True
+
+
+def _release(session: SumoSession) -> None:
+    global _slot_owner, _slot_pid
+    with _slot_lock:
+        if _slot_owner == id(session):
+            _slot_owner, _slot_pid = None, None
+
+
+def inprocess_slot_taken() -> bool:
+    """Whether a session in this process holds libsumo."""
+    return _slot_owner is not None and _slot_pid == os.getpid()
+
+
+class SumoSession:
+    """A SUMO simulation, in this process or in a worker process.
+
+    Example::
+
+        with SumoSession(SessionConfig(network=resolve_network("highway_eight"))) as s:
+            s.reset(seed=1)
+            s.engine.step()
+
+    Args:
+        config: what to load and how (see :class:`SessionConfig`); ``network`` may also be a
+            bundled map name.
+        seed: seed of the first episode.
+    """
+
+    def __init__(self, config: SessionConfig | str | Path, seed: int = 0) -> None:
+        if not isinstance(config, SessionConfig):
+            config = SessionConfig(network=Path(config))
+        network = resolve_network(config.network)
+        self.config = config.model_copy(update={"network": network})
+        self.seed = seed
+        self._engine: SumoEngine | None = None
+        self._worker: EngineWorker | None = None
+        self._inprocess = False
+
+    # ------------------------------------------------------------------ lifecycle
+    def start(self) -> SumoSession:
+        if self.started:
+            return self
+        mode = self.config.isolation
+        if mode in ("auto", "inprocess") and _claim(self):
+            self._inprocess = True
+            engine = SumoEngine()
+            try:
+                engine.start(self.config, self.seed)
+            except BaseException:
+                _release(self)
+                self._inprocess = False
+                raise
+            self._engine = engine
+            return self
+        if mode == "inprocess":
+            raise SumoSessionError(
+                "another SumoSession already holds libsumo in this process (libsumo runs one "
+                "simulation per process); close it first, or use isolation='auto' or "
+                "'process' to run this session in a worker process"
+            )
+        self._worker = EngineWorker()
+        try:
+            self._worker.proxy.start(self.config, self.seed)
+        except BaseException:
+            self._worker.close()
+            self._worker = None
+            raise
+        return self
+
+    def close(self) -> None:
+        if self._engine is not None:
+            self._engine.close()
+            self._engine = None
+        if self._inprocess:
+            _release(self)
+            self._inprocess = False
+        if self._worker is not None:
+            self._worker.close()
+            self._worker = None
+
+    def __enter__(self) -> SumoSession:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def __del__(self) -> None:  # pragma: no cover - best effort at interpreter exit
+        try:
+            self.close()
+        except Exception:  # noqa: BLE001
+            pass
+
+    # ------------------------------------------------------------------ access
+    @property
+    def started(self) -> bool:
+        return self._engine is not None or self._worker is not None
+
+    @property
+    def in_worker(self) -> bool:
+        """Whether this session's simulation runs in a worker process."""
+        return self._worker is not None
+
+    @property
+    def worker_pid(self) -> int | None:
+        return self._worker.pid if self._worker else None
+
+    @property
+    def engine(self) -> SumoEngine:
+        """The engine (or a proxy with the same methods, for a worker session)."""
+        if self._engine is not None:
+            return self._engine
+        if self._worker is not None:
+            return cast(SumoEngine, self._worker.proxy)
+        raise SumoSessionError("the SUMO session is not started (or already closed)")
+
+    def reset(self, seed: int | None = None) -> None:
+        """Start a new episode: clean simulation state, everything seeded from ``seed``."""
+        self.engine.reset(seed)
+
+    def call(self, domain: str, function: str, *args: Any) -> Any:
+        """A raw libsumo call, wherever the simulation runs."""
+        return self.engine.call(domain, function, *args)

@@ -1,0 +1,193 @@
+"""Background traffic: SUMO-driven vehicles on random routes, topped up as they leave."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sumo_rl_drive.sim.config import TrafficConfig
+from sumo_rl_drive.sim.topology import Topology
+
+BACKGROUND_TYPE = "srd_background"
+PREFIX = "bg."
+
+
+@dataclass
+class TrafficStats:
+    """Counters of one episode."""
+
+    spawned: int = 0
+    arrived: int = 0
+    failed_spawns: int = 0
+
+
+class BackgroundTraffic:
+    """Keeps a target number of background vehicles on random routes.
+
+    Vehicles are inserted at random positions on random edges of the largest strongly connected
+    part of the network (never within ``min_spawn_distance`` of an ego), each with a route to a
+    random reachable edge. A vehicle near the end of its route gets a new random destination, so
+    on closed maps vehicles roam; where they do leave the map, new ones replace them.
+    """
+
+    def __init__(self, api: Any, topology: Topology) -> None:
+        self.api = api
+        self.topo = topology
+        self.config = TrafficConfig()
+        self.rng = np.random.default_rng(0)
+        self.ids: set[str] = set()
+        self.stats = TrafficStats()
+        self._counter = 0
+        self._egos: tuple[str, ...] = ()
+        self._edges = topology.largest_component()
+        weights = np.array(
+            [self.topo.edges[e].length * len(self.topo.edges[e].lanes) for e in self._edges]
+        )
+        self._weights = weights / weights.sum()
+        self._type_ready = False
+
+    # ------------------------------------------------------------------ lifecycle
+    def configure(self, config: TrafficConfig) -> None:
+        """Use ``config`` from the next reset on."""
+        self.config = config
+
+    def reset(self, rng: np.random.Generator, egos: tuple[str, ...] = ()) -> None:
+        """Start an episode: forget old vehicles (the simulation was reloaded) and populate."""
+        self.rng = rng
+        self.ids = set()
+        self.stats = TrafficStats()
+        self._counter = 0
+        self._egos = egos
+        self._type_ready = False
+        self._fill(limit=None)
+
+    def set_egos(self, egos: tuple[str, ...]) -> None:
+        """Vehicles near which no background vehicle is inserted."""
+        self._egos = egos
+
+    def target(self) -> int:
+        return self.config.target_count(self.topo.total_lane_length())
+
+    def count(self) -> int:
+        """Background vehicles in the simulation or waiting for insertion."""
+        return len(self.ids)
+
+    def vehicle_ids(self) -> list[str]:
+        return sorted(self.ids)
+
+    # ------------------------------------------------------------------ per step
+    def after_step(self, arrived: tuple[str, ...]) -> None:
+        """Book-keeping after a simulation step: drop arrived vehicles, extend routes, top up."""
+        for vid in arrived:
+            if vid in self.ids:
+                self.ids.discard(vid)
+                self.stats.arrived += 1
+        if not self.ids and self.target() == 0:
+            return
+        step = round(self.api.simulation.getTime() / self.api.simulation.getDeltaT())
+        if step % 10 == 0:
+            self._resync()
+            self._extend_routes()
+        if len(self.ids) < self.target():
+            self._fill(limit=self.config.max_spawns_per_step)
+
+    # ------------------------------------------------------------------ internals
+    def _ensure_type(self) -> None:
+        if self._type_ready:
+            return
+        vt = self.api.vehicletype
+        if BACKGROUND_TYPE not in vt.getIDList():
+            vt.copy("DEFAULT_VEHTYPE", BACKGROUND_TYPE)
+        vt.setLength(BACKGROUND_TYPE, self.config.length)
+        vt.setWidth(BACKGROUND_TYPE, self.config.width)
+        vt.setImperfection(BACKGROUND_TYPE, self.config.sigma)
+        vt.setColor(BACKGROUND_TYPE, (40, 120, 220, 255))
+        self._type_ready = True
+
+    def _ego_positions(self) -> np.ndarray:
+        pts = []
+        known = set(self.api.vehicle.getIDList())
+        for ego in self._egos:
+            if ego in known:
+                pts.append(self.api.vehicle.getPosition(ego))
+        return np.asarray(pts, dtype=float).reshape(-1, 2)
+
+    def _fill(self, limit: int | None) -> None:
+        missing = self.target() - len(self.ids)
+        if limit is not None:
+            missing = min(missing, limit)
+        if missing <= 0:
+            return
+        self._ensure_type()
+        egos = self._ego_positions()
+        for _ in range(missing):
+            for _attempt in range(10):
+                if self._spawn_one(egos):
+                    break
+            else:
+                self.stats.failed_spawns += 1
+
+    def _random_destination(self, origin: str) -> list[str] | None:
+        for _ in range(5):
+            dest = self._edges[int(self.rng.integers(len(self._edges)))]
+            if dest == origin:
+                continue
+            route = self.api.simulation.findRoute(origin, dest)
+            if route.edges:
+                return list(route.edges)
+        return None
+
+    def _spawn_one(self, egos: np.ndarray) -> bool:
+        origin = self._edges[int(self.rng.choice(len(self._edges), p=self._weights))]
+        info = self.topo.edges[origin]
+        lane_index = int(self.rng.integers(len(info.lanes)))
+        pos = float(self.rng.uniform(0.0, max(info.length - 1.0, 0.1)))
+        if len(egos) and self.config.min_spawn_distance > 0:
+            xy = np.asarray(self.api.simulation.convert2D(origin, pos, lane_index))
+            if np.min(np.linalg.norm(egos - xy, axis=1)) < self.config.min_spawn_distance:
+                return False
+        edges = self._random_destination(origin)
+        if edges is None:
+            return False
+        vid = f"{PREFIX}{self._counter}"
+        self._counter += 1
+        rid = f"{PREFIX}route.{vid}"
+        self.api.route.add(rid, edges)
+        speed_factor = float(
+            np.clip(self.rng.normal(1.0, self.config.speed_factor_std), 0.6, 1.4)
+        )
+        self.api.vehicle.add(
+            vid,
+            rid,
+            typeID=BACKGROUND_TYPE,
+            depart="now",
+            departLane=str(lane_index),
+            departPos=f"{pos:.2f}",
+            departSpeed="max",
+        )
+        self.api.vehicle.setSpeedFactor(vid, speed_factor)
+        self.ids.add(vid)
+        self.stats.spawned += 1
+        return True
+
+    def _resync(self) -> None:
+        """Forget vehicles SUMO dropped (insertion gave up, teleported off the map)."""
+        alive = set(self.api.vehicle.getIDList()) | set(self.api.simulation.getPendingVehicles())
+        self.ids &= alive
+
+    def _extend_routes(self) -> None:
+        veh = self.api.vehicle
+        for vid in sorted(self.ids):
+            try:
+                index = veh.getRouteIndex(vid)
+            except self.api.TraCIException:
+                continue
+            if index < 0:  # not inserted yet
+                continue
+            route = veh.getRoute(vid)
+            if index >= len(route) - 2:
+                tail = self._random_destination(route[-1])
+                if tail:
+                    veh.setRoute(vid, list(route[index:]) + tail[1:])

@@ -1,0 +1,133 @@
+"""A SumoEngine in a worker process, reached through a proxy with the same methods.
+
+libsumo runs one simulation per process, so a second session in a process runs here. The
+proxy forwards method calls by dotted path (``proxy.traffic.count()`` calls
+``engine.traffic.count()`` in the worker) over a pipe; exceptions raised in the worker are
+re-raised in the caller with their type when it can be pickled, otherwise as WorkerError.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import traceback
+from multiprocessing.connection import Connection
+from typing import Any
+
+from sumo_rl_drive.sim.errors import WorkerError
+
+_CLOSE = "__close__"
+
+
+def _serve(conn: Connection) -> None:
+    from sumo_rl_drive.sim.engine import SumoEngine
+
+    engine = SumoEngine()
+    while True:
+        try:
+            msg = conn.recv()
+        except (EOFError, KeyboardInterrupt):
+            break
+        path, args, kwargs = msg
+        if path == _CLOSE:
+            engine.close()
+            conn.send(("ok", None))
+            break
+        try:
+            target: Any = engine
+            for part in path.split("."):
+                target = target[part] if isinstance(target, dict) else getattr(target, part)
+            result = target(*args, **kwargs) if callable(target) else target
+            conn.send(("ok", result))
+        except BaseException as exc:  # noqa: BLE001 - everything goes back to the caller
+            tb = traceback.format_exc()
+            try:
+                conn.send(("err", (exc, tb)))
+            except Exception:  # noqa: BLE001 - unpicklable exception
+                conn.send(("err", (WorkerError(f"{type(exc).__name__}: {exc}"), tb)))
+    conn.close()
+
+
+class RemotePath:
+    """An attribute path on the worker's engine; calling it calls the method there."""
+
+    def __init__(self, worker: EngineWorker, path: str) -> None:
+        self._worker = worker
+        self._path = path
+
+    def __getattr__(self, name: str) -> RemotePath:
+        if name.startswith("__"):
+            raise AttributeError(name)
+        return RemotePath(self._worker, f"{self._path}.{name}" if self._path else name)
+
+    def __getitem__(self, key: str) -> RemotePath:
+        return RemotePath(self._worker, f"{self._path}.{key}" if self._path else key)
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        return self._worker.request(self._path, args, kwargs)
+
+
+class EngineWorker:
+    """Starts a worker process holding a SumoEngine; ``proxy`` mimics that engine."""
+
+    def __init__(self, timeout: float = 120.0) -> None:
+        ctx = mp.get_context("spawn")
+        self._conn, child = ctx.Pipe()
+        self._process = ctx.Process(target=_serve, args=(child,), daemon=True)
+        self._process.start()
+        child.close()
+        self.timeout = timeout
+        self.closed = False
+
+    @property
+    def pid(self) -> int | None:
+        return self._process.pid
+
+    def alive(self) -> bool:
+        return self._process.is_alive()
+
+    def request(self, path: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> Any:
+        if self.closed:
+            raise WorkerError("the simulation worker is closed")
+        try:
+            self._conn.send((path, args, kwargs))
+            if not self._conn.poll(self.timeout):
+                self.kill()
+                raise WorkerError(f"simulation worker did not answer {path!r} in {self.timeout} s")
+            status, payload = self._conn.recv()
+        except (EOFError, BrokenPipeError, ConnectionResetError) as exc:
+            self._process.join(timeout=2.0)
+            code = self._process.exitcode
+            self.closed = True
+            raise WorkerError(f"simulation worker died during {path!r} (exit code {code})") from exc
+        if status == "ok":
+            return payload
+        exc, tb = payload
+        if isinstance(exc, BaseException):
+            exc.add_note(f"raised in the simulation worker:\n{tb}")
+            raise exc
+        raise WorkerError(str(exc))
+
+    @property
+    def proxy(self) -> RemotePath:
+        return RemotePath(self, "")
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        try:
+            self._conn.send((_CLOSE, (), {}))
+            if self._conn.poll(10.0):
+                self._conn.recv()
+        except (EOFError, BrokenPipeError, OSError):
+            pass
+        self.closed = True
+        self._process.join(timeout=10.0)
+        if self._process.is_alive():
+            self.kill()
+        self._conn.close()
+
+    def kill(self) -> None:
+        self.closed = True
+        if self._process.is_alive():
+            self._process.kill()
+            self._process.join(timeout=5.0)
