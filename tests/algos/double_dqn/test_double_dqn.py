@@ -25,7 +25,7 @@ SMALL = dict(
 
 
 def dqn_targets(model: DQN, replay_data: ReplayBufferSamples) -> th.Tensor:
-    """SB3 DQN's target, as written in ``DQN.train``: r + (1 - d) * gamma * max_a Q_target(s', a)."""
+    """SB3 DQN's target (as in ``DQN.train``): r + (1 - d) * gamma * max_a Q_target(s', a)."""
     with th.no_grad():
         next_q = model.q_net_target(replay_data.next_observations).max(dim=1).values.reshape(-1, 1)
         return replay_data.rewards + (1 - replay_data.dones) * model.gamma * next_q
