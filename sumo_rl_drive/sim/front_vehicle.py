@@ -51,6 +51,9 @@ class FrontVehicle:
     def after_step(self) -> None:
         """Per-step update: appear, change speed, leave."""
         now = self.api.simulation.getTime()
+        if self.ego not in self.api.vehicle.getIDList():
+            self.remove()  # no ego, no front vehicle
+            return
         if self.present and self.vid not in self.api.vehicle.getIDList():
             if self.vid not in self.api.simulation.getPendingVehicles():
                 self.present = False  # arrived or removed by SUMO

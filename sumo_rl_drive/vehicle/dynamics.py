@@ -332,17 +332,11 @@ class VehicleDynamics:
             muf = mu * fzf
             mur = mu * fzr
 
-            # longitudinal tyre forces; brakes act only while rolling forward, distributed in
-            # proportion to axle load (ideal EBD); each axle limited to μ·F_z (ABS / TC).
-            # At rest the rolling resistance holds the car until the drive force exceeds it
-            # (the clamp at u = 0 below), so a tiny throttle does not make it creep.
-            if u > 0.0:
-                fxf = split_f * f_drive - f_brake * fzf * inv_mg
-                fxr = split_r * f_drive - f_brake * fzr * inv_mg
-            else:
-                fxf = split_f * f_drive
-                fxr = split_r * f_drive
-            f_res = c_drag * u * u + f_roll
+            # longitudinal tyre forces: brakes oppose the rolling direction, distributed in
+            # proportion to axle load (ideal EBD); each axle limited to μ·F_z (ABS / TC)
+            sgn = 1.0 if u > 0.0 else (-1.0 if u < 0.0 else 0.0)
+            fxf = split_f * f_drive - sgn * f_brake * fzf * inv_mg
+            fxr = split_r * f_drive - sgn * f_brake * fzr * inv_mg
             if fxf > muf:
                 fxf = muf
             elif fxf < -muf:
@@ -351,6 +345,14 @@ class VehicleDynamics:
                 fxr = mur
             elif fxr < -mur:
                 fxr = -mur
+            f_res_mag = c_drag * u * u + f_roll
+            f_res = sgn * f_res_mag
+            # deceleration the resistive forces (brakes, drag, rolling) can supply: they may bring
+            # the car to rest but never reverse it; at rest they hold it (static friction)
+            res = f_res_mag
+            if f_brake > 0.0:
+                res += (abs(fxf) + abs(fxr)) if sgn != 0.0 else min(f_brake, mu * mg)
+            res *= inv_m
 
             # blend weight: 0 = kinematic, 1 = dynamic
             w = (sqrt(u * u + v * v) - v_lo) * inv_blend
@@ -360,9 +362,14 @@ class VehicleDynamics:
                 w = 0.0
 
             if w > 0.0:
-                # slip angles and magic-formula lateral forces, derated by the friction circle
-                alpha_f = delta - atan2(v + lf * r, u)
-                alpha_r = -atan2(v - lr * r, u)
+                # slip angles from the wheel-frame velocities (also valid when sliding backwards
+                # after a spin: |u_w| keeps α in [−π/2, π/2]); magic-formula lateral forces,
+                # derated by the friction circle
+                cd = cos(delta)
+                sd = sin(delta)
+                vyf = v + lf * r
+                alpha_f = -atan2(vyf * cd - u * sd, abs(u * cd + vyf * sd))
+                alpha_r = -atan2(v - lr * r, abs(u))
                 dyf = muf * muf - fxf * fxf
                 dyr = mur * mur - fxr * fxr
                 dyf = sqrt(dyf) if dyf > 0.0 else 0.0
@@ -371,11 +378,11 @@ class VehicleDynamics:
                 fyf = dyf * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
                 bx = b_r * alpha_r
                 fyr = dyr * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
-                cd = cos(delta)
-                sd = sin(delta)
                 fy_front = fyf * cd + fxf * sd
-                du = (fxf * cd - fyf * sd + fxr - f_res) * inv_m + v * r
-                dv = (fy_front + fyr) * inv_m - u * r
+                # body-frame force accelerations; the transport terms +v·r, −u·r are applied
+                # below as an exact rotation of (u, v)
+                du = (fxf * cd - fyf * sd + fxr - f_res) * inv_m
+                dv = (fy_front + fyr) * inv_m
                 dr = (lf * fy_front - lr * fyr) * inv_iz
                 if w < 1.0:
                     t = math.tan(delta) * inv_wb
@@ -397,16 +404,42 @@ class VehicleDynamics:
                 dv = dv_lim if dv > dv_lim else (-dv_lim if dv < -dv_lim else dv)
                 dr = dr_lim if dr > dr_lim else (-dr_lim if dr < -dr_lim else dr)
 
-            # semi-implicit Euler: velocities, then the pose with the new velocities
-            u_new = u + h * du
-            if u_new < 0.0:
-                u_new = 0.0  # brakes and resistances stop the car; there is no reverse
-            v_new = v + h * dv
+            # semi-implicit Euler: velocities, then the pose with the new velocities.
+            # 1) forces; brakes and resistances may stop the car but never reverse it
+            u1 = u + h * du
+            if sgn > 0.0:
+                if u1 < 0.0:
+                    u1 = u + h * (du + res)  # keep only the non-resistive part
+                    if u1 > 0.0:
+                        u1 = 0.0
+            elif sgn < 0.0:
+                if u1 > 0.0:
+                    u1 = u + h * (du - res)
+                    if u1 < 0.0:
+                        u1 = 0.0
+            elif u1 > h * res:
+                u1 -= h * res
+            elif u1 < -h * res:
+                u1 += h * res
+            else:
+                u1 = 0.0  # held at rest: no creep
+            v1 = v + h * dv
             r_new = r + h * dr
-            ax = (u_new - u) * inv_h - v * r
-            sum_ax += ax
-            sum_ay += (v_new - v) * inv_h + u * r
-            u, v, r = u_new, v_new, r_new
+            # 2) transport terms u̇ = +v·r, v̇ = −u·r (dynamic part) as an exact rotation by
+            # θ = w·r·h (Cayley form, norm-preserving): explicit Euler would add energy in spins
+            wk = 1.0 - w
+            sum_ax += (u1 - u) * inv_h - wk * v * r
+            sum_ay += (v1 - v) * inv_h + wk * u * r
+            ax = (u1 - u) * inv_h
+            if w > 0.0:
+                th = 0.25 * w * h * (r + r_new)  # half angle, mid-step yaw rate
+                den = 1.0 / (1.0 + th * th)
+                c = (1.0 - th * th) * den
+                s = 2.0 * th * den
+                u, v = c * u1 + s * v1, c * v1 - s * u1
+            else:
+                u, v = u1, v1
+            r = r_new
             yaw += h * r
             c = cos(yaw)
             s = sin(yaw)
