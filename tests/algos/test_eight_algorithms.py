@@ -103,7 +103,6 @@ def test_discrete_dict_env(name: str, make_dict_env: Callable[..., Any], tmp_pat
     model = learn_save_load(
         name, "MultiInputPolicy", make_dict_env(continuous=False), DICT_NETS, 200, tmp_path
     )
-    assert isinstance(model.policy.features_extractor or model.policy, object)
     assert any(isinstance(m, ImageVectorExtractor) for m in model.policy.modules())
 
 
@@ -112,7 +111,9 @@ def test_discrete_dict_env(name: str, make_dict_env: Callable[..., Any], tmp_pat
 def test_continuous_dict_env(
     name: str, variant: str, make_dict_env: Callable[..., Any], tmp_path: Path
 ) -> None:
-    policy: Any = SHARED_EXTRACTOR_POLICIES[name] if variant == "critic-shared" else "MultiInputPolicy"
+    policy: Any = (
+        SHARED_EXTRACTOR_POLICIES[name] if variant == "critic-shared" else "MultiInputPolicy"
+    )
     policy_kwargs = dict(DICT_NETS, share_features_extractor=variant != "separate")
     model = learn_save_load(
         name, policy, make_dict_env(continuous=True, n_channels=3), policy_kwargs, 150, tmp_path

@@ -116,12 +116,12 @@ def test_stock_sb3_trains_shared_extractor_with_actor_loss(
 
 
 def test_policy_table_and_defaults(make_dict_env: Callable[..., Any]) -> None:
-    assert SHARED_EXTRACTOR_POLICIES == {
+    assert {
         "DDPG": SharedExtractorTD3Policy,
         "TD3": SharedExtractorTD3Policy,
         "SAC": SharedExtractorSACPolicy,
         "TQC": SharedExtractorTQCPolicy,
-    }
+    } == SHARED_EXTRACTOR_POLICIES
     model = SAC(SharedExtractorSACPolicy, make_dict_env(continuous=True), buffer_size=10)
     policy: Any = model.policy
     assert policy.share_features_extractor is True
