@@ -3,7 +3,8 @@
 Pure Python float math (no numpy in the hot loop: for a handful of scalars it is several times
 faster than numpy). One :meth:`VehicleDynamics.step` integrates ``dt`` (0.1 s by default) in
 sub-steps of ``VehicleParams.substep`` (0.01 s) with semi-implicit (symplectic) Euler: velocities
-first, then the pose with the new velocities.
+first (force terms by Euler, the transport terms +v·r, −u·r as an exact rotation, so that a
+spinning car cannot gain energy numerically), then the pose with the new velocities.
 
 Frame and sign conventions:
 
@@ -39,7 +40,10 @@ class VehicleState:
         x: CoG x position [m] (east).
         y: CoG y position [m] (north).
         yaw: heading [rad], counter-clockwise from +x, wrapped to [−π, π).
-        speed: longitudinal (body-forward) velocity [m/s], never negative.
+        speed: longitudinal (body-forward) velocity [m/s]. Brakes and resistances bring it to
+            0 and hold it there (no reverse, no creep); it is negative only while the car slides
+            backwards after a spin of more than 90° (use ``max(speed, 0)`` or
+            :attr:`ground_speed` for a speedometer reading).
         lateral_velocity: body-lateral velocity at the CoG [m/s], positive to the left.
         yaw_rate: yaw rate [rad/s], positive counter-clockwise (a right turn is negative).
         steer_angle: current road-wheel angle [rad], positive to the **right** (sign of the
@@ -363,21 +367,28 @@ class VehicleDynamics:
 
             if w > 0.0:
                 # slip angles from the wheel-frame velocities (also valid when sliding backwards
-                # after a spin: |u_w| keeps α in [−π/2, π/2]); magic-formula lateral forces,
-                # derated by the friction circle
+                # after a spin: |u_w| keeps α in [−π/2, π/2]); magic-formula lateral forces with
+                # peak μ·F_z; friction circle: where |(F_x, F_y)| > μ·F_z both are scaled down
+                # (the resultant keeps its direction, so a sliding axle still damps the motion)
                 cd = cos(delta)
                 sd = sin(delta)
                 vyf = v + lf * r
                 alpha_f = -atan2(vyf * cd - u * sd, abs(u * cd + vyf * sd))
                 alpha_r = -atan2(v - lr * r, abs(u))
-                dyf = muf * muf - fxf * fxf
-                dyr = mur * mur - fxr * fxr
-                dyf = sqrt(dyf) if dyf > 0.0 else 0.0
-                dyr = sqrt(dyr) if dyr > 0.0 else 0.0
                 bx = b_f * alpha_f
-                fyf = dyf * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
+                fyf = muf * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
                 bx = b_r * alpha_r
-                fyr = dyr * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
+                fyr = mur * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
+                ff = fxf * fxf + fyf * fyf
+                if ff > muf * muf:
+                    k = muf / sqrt(ff)
+                    fxf *= k
+                    fyf *= k
+                ff = fxr * fxr + fyr * fyr
+                if ff > mur * mur:
+                    k = mur / sqrt(ff)
+                    fxr *= k
+                    fyr *= k
                 fy_front = fyf * cd + fxf * sd
                 # body-frame force accelerations; the transport terms +v·r, −u·r are applied
                 # below as an exact rotation of (u, v)

@@ -138,27 +138,12 @@ def _corners_many(
     yaw: NDArray[np.float64],
     hl: NDArray[np.float64],
     hw: NDArray[np.float64],
-) -> NDArray[np.float64]:
-    """Corners of N boxes, shape (N, 4, 2), counter-clockwise (FR, FL, RL, RR)."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    a = np.stack([hl, hl, -hl, -hl], axis=-1)  # forward offsets (N, 4)
-    b = np.stack([-hw, hw, hw, -hw], axis=-1)  # left offsets (N, 4)
-    px = xy[:, 0:1] + c[:, None] * a - s[:, None] * b
-    py = xy[:, 1:2] + s[:, None] * a + c[:, None] * b
-    return np.stack([px, py], axis=-1)
-
-
-def _point_segment_dist(
-    p: NDArray[np.float64], a: NDArray[np.float64], b: NDArray[np.float64]
-) -> NDArray[np.float64]:
-    """Distance from points p to segments a-b (broadcast over leading axes; last axis = 2) [m]."""
-    ab = b - a
-    ap = p - a
-    denom = np.maximum(np.sum(ab * ab, axis=-1), 1e-300)
-    t = np.clip(np.sum(ap * ab, axis=-1) / denom, 0.0, 1.0)
-    d = ap - t[..., None] * ab
-    out: NDArray[np.float64] = np.sqrt(np.sum(d * d, axis=-1))
-    return out
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Corner coordinates of N boxes: x (N, 4) and y (N, 4), counter-clockwise (FR, FL, RL, RR)."""
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    a = hl[:, None] * np.array([1.0, 1.0, -1.0, -1.0])  # forward offsets
+    b = hw[:, None] * np.array([-1.0, 1.0, 1.0, -1.0])  # left offsets
+    return xy[:, 0:1] + c * a - s * b, xy[:, 1:2] + s * a + c * b
 
 
 def box_distances(
@@ -170,57 +155,71 @@ def box_distances(
 ) -> NDArray[np.float64]:
     """Vectorised minimum clearance [m] between ``ego`` and N boxes (0 where they overlap).
 
-    Arguments as for :func:`overlaps_any`. Returns shape (N,).
+    Arguments as for :func:`overlaps_any`. Returns shape (N,). Same method as
+    :func:`box_distance`.
     """
     xy = np.asarray(centres_xy, dtype=np.float64).reshape(-1, 2)
     n = xy.shape[0]
+    if n == 0:
+        return np.zeros(0, dtype=np.float64)
     yaw_b = np.broadcast_to(np.asarray(yaws, dtype=np.float64), (n,))
     hlb = np.broadcast_to(0.5 * np.asarray(lengths, dtype=np.float64), (n,))
     hwb = np.broadcast_to(0.5 * np.asarray(widths, dtype=np.float64), (n,))
-    if n == 0:
-        return np.zeros(0, dtype=np.float64)
-    others = _corners_many(xy, yaw_b, hlb, hwb)  # (N, 4, 2)
-    ego_c = ego.corners()  # (4, 2)
-    ego_next = np.roll(ego_c, -1, axis=0)
-    oth_next = np.roll(others, -1, axis=1)
-    # ego corners (4) vs other edges (4): (N, 4 pts, 4 edges)
-    d1 = _point_segment_dist(
-        ego_c[None, :, None, :], others[:, None, :, :], oth_next[:, None, :, :]
-    )
-    # other corners (4) vs ego edges (4): (N, 4 pts, 4 edges)
-    d2 = _point_segment_dist(
-        others[:, :, None, :], ego_c[None, None, :, :], ego_next[None, None, :, :]
-    )
-    dist = np.minimum(d1.min(axis=(1, 2)), d2.min(axis=(1, 2)))
-    hit = overlaps_any(ego, xy, yaw_b, 2.0 * hlb, 2.0 * hwb)
-    dist[hit] = 0.0
+    ca, sa = math.cos(ego.yaw), math.sin(ego.yaw)
+    hla, hwa = 0.5 * ego.length, 0.5 * ego.width
+    # other boxes' corners in ego's frame -> distance to ego's rectangle
+    px, py = _corners_many(xy, yaw_b, hlb, hwb)
+    dx, dy = px - ego.x, py - ego.y
+    lon = np.abs(dx * ca + dy * sa) - hla
+    lat = np.abs(-dx * sa + dy * ca) - hwa
+    d_a = np.hypot(np.maximum(lon, 0.0), np.maximum(lat, 0.0)).min(axis=1)
+    # ego's corners in each other box's frame -> distance to that rectangle
+    ec = ego.corners()
+    cb, sb = np.cos(yaw_b)[:, None], np.sin(yaw_b)[:, None]
+    dx = ec[None, :, 0] - xy[:, 0:1]
+    dy = ec[None, :, 1] - xy[:, 1:2]
+    lon = np.abs(dx * cb + dy * sb) - hlb[:, None]
+    lat = np.abs(-dx * sb + dy * cb) - hwb[:, None]
+    d_b = np.hypot(np.maximum(lon, 0.0), np.maximum(lat, 0.0)).min(axis=1)
+    dist: NDArray[np.float64] = np.minimum(d_a, d_b)
+    dist[overlaps_any(ego, xy, yaw_b, 2.0 * hlb, 2.0 * hwb)] = 0.0
     return dist
+
+
+def _corner_to_box(px: float, py: float, box: Box2D, c: float, s: float) -> float:
+    """Distance from point (px, py) to the rectangle ``box`` (0 inside) [m]."""
+    dx, dy = px - box.x, py - box.y
+    lon = abs(dx * c + dy * s) - 0.5 * box.length
+    lat = abs(-dx * s + dy * c) - 0.5 * box.width
+    if lon <= 0.0:
+        return lat if lat > 0.0 else 0.0
+    if lat <= 0.0:
+        return lon
+    return math.hypot(lon, lat)
 
 
 def box_distance(a: Box2D, b: Box2D) -> float:
     """Minimum clearance between two boxes [m]; 0 when they overlap.
 
     For disjoint convex polygons the minimum distance is attained between a vertex of one and
-    an edge of the other, so 32 point-segment distances give the exact value.
+    the boundary of the other, so the 8 corner-to-rectangle distances give the exact value.
     """
     if boxes_overlap(a, b):
         return 0.0
-    pa = [tuple(p) for p in a.corners().tolist()]
-    pb = [tuple(p) for p in b.corners().tolist()]
+    ca, sa = math.cos(a.yaw), math.sin(a.yaw)
+    cb, sb = math.cos(b.yaw), math.sin(b.yaw)
     best = math.inf
-    for pts, poly in ((pa, pb), (pb, pa)):
-        for k in range(4):
-            ax, ay = poly[k]
-            bx, by = poly[(k + 1) % 4]
-            ex, ey = bx - ax, by - ay
-            ee = ex * ex + ey * ey
-            for px, py in pts:
-                t = ((px - ax) * ex + (py - ay) * ey) / ee if ee > 0.0 else 0.0
-                t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
-                dx, dy = px - ax - t * ex, py - ay - t * ey
-                d = math.hypot(dx, dy)
-                if d < best:
-                    best = d
+    for box, cos_y, sin_y, cos_o, sin_o, other in (
+        (a, ca, sa, cb, sb, b),
+        (b, cb, sb, ca, sa, a),
+    ):
+        hl, hw = 0.5 * other.length, 0.5 * other.width
+        for fa, fb in ((hl, -hw), (hl, hw), (-hl, hw), (-hl, -hw)):
+            px = other.x + cos_o * fa - sin_o * fb
+            py = other.y + sin_o * fa + cos_o * fb
+            d = _corner_to_box(px, py, box, cos_y, sin_y)
+            if d < best:
+                best = d
     return best
 
 

@@ -440,3 +440,32 @@ def test_every_param_has_a_unit() -> None:
 def test_params_round_trip_json() -> None:
     p = VehicleParams(mass=2000.0, friction_coefficient=0.7)
     assert VehicleParams.model_validate_json(p.model_dump_json()) == p
+
+
+@pytest.mark.parametrize("mu", [1.0, 0.3])
+def test_random_controls_stay_physical(mu: float) -> None:
+    """Fuzz: random, random-walk and bang-bang controls on dry and icy roads never blow up."""
+    params = VehicleParams(friction_coefficient=mu)
+    car = VehicleDynamics(params)
+    rng = np.random.default_rng(2024)
+    limit = mu * params.gravity
+    for episode in range(12):
+        car.reset(0.0, 0.0, 0.0, speed=float(rng.uniform(0.0, 50.0)))
+        thr = st = 0.0
+        for k in range(300):
+            mode = episode % 3
+            if mode == 0:
+                thr, st = (float(c) for c in rng.uniform(-1.0, 1.0, 2))
+            elif mode == 1:
+                thr = float(np.clip(thr + rng.normal(0.0, 0.1), -1.0, 1.0))
+                st = float(np.clip(st + rng.normal(0.0, 0.1), -1.0, 1.0))
+            elif k % 30 == 0:
+                thr, st = (float(c) for c in rng.choice([-1.0, 0.0, 1.0], 2))
+            s = car.step(thr, st)
+            values = (s.x, s.y, s.yaw, s.speed, s.lateral_velocity, s.yaw_rate)
+            assert all(math.isfinite(q) for q in values)
+            # tyre forces are bounded by friction; drag may add a little longitudinally
+            assert abs(s.accel_lat) < 1.1 * limit + 0.5
+            assert abs(s.accel_long) < 1.1 * limit + 1.5
+            assert s.ground_speed <= params.max_speed + 1e-6
+            assert abs(s.yaw_rate) < 4.0
