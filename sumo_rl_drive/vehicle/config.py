@@ -117,10 +117,13 @@ class VehicleParams(BaseModel):
 
     # --- steering actuator -------------------------------------------------------------------
     max_steer_angle: float = Field(
-        default=math.radians(30.0),
+        default=math.radians(35.0),
         gt=0.0,
         lt=math.radians(60.0),
-        description="Road-wheel angle at full steering input (30°; turning circle ≈ 11.8 m) [rad]",
+        description=(
+            "Single-track road-wheel angle at full steering input (35°: kerb-to-kerb turning "
+            "circle ≈ 11.5 m with a 1.6 m track) [rad]"
+        ),
     )
     max_steer_rate: float = Field(
         default=1.0, gt=0.0, le=20.0, description="Road-wheel steering rate limit [rad/s]"

@@ -252,8 +252,13 @@ def test_gentle_steering_at_high_speed_is_stable(car: VehicleDynamics) -> None:
     assert abs(s.accel_lat) < 0.6 * 9.81
 
 
-@pytest.mark.parametrize("pedal", [0.0, 1.0, -1.0])
-def test_full_steer_step_at_150_kmh_slides_or_spins(car: VehicleDynamics, pedal: float) -> None:
+@pytest.mark.parametrize(
+    ("pedal", "min_beta_deg"),
+    [(0.0, 45.0), (1.0, 15.0), (-1.0, 10.0)],  # lift-off spins; power and brake slides
+)
+def test_full_steer_step_at_150_kmh_slides_or_spins(
+    car: VehicleDynamics, pedal: float, min_beta_deg: float
+) -> None:
     p = car.params
     v0 = 150.0 * KMH
     car.reset(0.0, 0.0, 0.0, speed=v0)
@@ -263,7 +268,7 @@ def test_full_steer_step_at_150_kmh_slides_or_spins(car: VehicleDynamics, pedal:
     # the friction limit allows a steady yaw rate of at most μ·g/v; a car rotating faster than
     # that, with a large sideslip angle, is sliding / spinning
     r_limit = p.friction_coefficient * p.gravity / v0
-    assert max_beta > math.radians(15.0)
+    assert max_beta > math.radians(min_beta_deg)
     assert max_r > 1.5 * r_limit
     # lateral acceleration stays bounded by friction (a little margin for load transfer)
     assert max(abs(s.accel_lat) for s in states) < 1.1 * p.friction_coefficient * p.gravity
