@@ -37,9 +37,7 @@ class Turtle:
         n = max(1, math.ceil(length / 50.0))
         for i in range(1, n + 1):
             s = length * i / n
-            self.points.append(
-                (self.x + s * math.cos(self.yaw), self.y + s * math.sin(self.yaw))
-            )
+            self.points.append((self.x + s * math.cos(self.yaw), self.y + s * math.sin(self.yaw)))
         self.x += length * math.cos(self.yaw)
         self.y += length * math.sin(self.yaw)
 
@@ -296,20 +294,20 @@ def long_straights() -> None:
         '    <type id="boulevard" priority="10" numLanes="4" speed="27.78" width="3.50"'
         ' spreadType="right" sidewalkWidth="0"/>'
     )
-    L, R = STRAIGHT_LENGTH, LOOP_RADIUS
+    length, radius = STRAIGHT_LENGTH, LOOP_RADIUS
     # south straight along y = 0 (eastbound is the forward direction), north straight y = 2R.
     net.node("SW", 0.0, 0.0)
-    net.node("SE", L, 0.0)
-    net.node("NE", L, 2 * R)
-    net.node("NW", 0.0, 2 * R)
+    net.node("SE", length, 0.0)
+    net.node("NE", length, 2 * radius)
+    net.node("NW", 0.0, 2 * radius)
     net.two_way("south", "SW", "SE", "boulevard", name="South straight")
     net.two_way("north", "NE", "NW", "boulevard", name="North straight")
-    t = Turtle(L, 0.0, 0.0)
-    t.arc(R, 180.0)
-    net.two_way("east_loop", "SE", "NE", "boulevard", shape=[(L, 0.0), *t.take()])
-    t = Turtle(0.0, 2 * R, math.pi)
-    t.arc(R, 180.0)
-    net.two_way("west_loop", "NW", "SW", "boulevard", shape=[(0.0, 2 * R), *t.take()])
+    t = Turtle(length, 0.0, 0.0)
+    t.arc(radius, 180.0)
+    net.two_way("east_loop", "SE", "NE", "boulevard", shape=[(length, 0.0), *t.take()])
+    t = Turtle(0.0, 2 * radius, math.pi)
+    t.arc(radius, 180.0)
+    net.two_way("west_loop", "NW", "SW", "boulevard", shape=[(0.0, 2 * radius), *t.take()])
     net.write(
         {**COMMON_OPTIONS, "junctions.corner-detail": "0"},
         "long_straights: two 2.6 km four-lane straights joined by loops.",

@@ -95,7 +95,8 @@ class _Layers:
 
     @classmethod
     def of(cls, net: Any) -> _Layers:
-        ground, elevated = [], []
+        ground: list[Any] = []
+        elevated: list[Any] = []
         for edge in net.getEdges(withInternal=True):
             zs = [p[2] for lane in edge.getLanes() for p in lane.getShape3D()]
             (elevated if zs and max(zs) >= ELEVATED_MIN_Z else ground).append(edge)

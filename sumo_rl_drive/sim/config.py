@@ -18,7 +18,9 @@ class SessionConfig(_Frozen):
     network: Path = Field(description="SUMO network file (.net.xml or .net.xml.gz)")
     route_files: tuple[Path, ...] = Field(default=(), description="SUMO route files (.rou.xml)")
     additional_files: tuple[Path, ...] = Field(default=(), description="SUMO additional files")
-    step_length: float = Field(default=0.1, gt=0.0, le=1.0, description="simulated time per step [s]")
+    step_length: float = Field(
+        default=0.1, gt=0.0, le=1.0, description="simulated time per step [s]"
+    )
     time_to_teleport: float = Field(
         default=300.0, description="SUMO teleports a vehicle stuck this long [s]; -1 disables"
     )
@@ -79,8 +81,12 @@ class FrontVehicleConfig(_Frozen):
     ``lifetime_range``, or when it ends up farther than ``max_distance`` ahead or behind the ego.
     """
 
-    start_probability: float = Field(default=0.0, ge=0.0, le=1.0, description="present at reset [-]")
-    appear_rate: float = Field(default=0.0, ge=0.0, description="appearances per second while absent [1/s]")
+    start_probability: float = Field(
+        default=0.0, ge=0.0, le=1.0, description="present at reset [-]"
+    )
+    appear_rate: float = Field(
+        default=0.0, ge=0.0, description="appearances per second while absent [1/s]"
+    )
     distance_range: tuple[float, float] = Field(
         default=(20.0, 80.0), description="distance ahead of the ego at appearance [m]"
     )

@@ -20,8 +20,8 @@ from sumo_rl_drive.sim.config import (
 )
 from sumo_rl_drive.sim.errors import SumoSessionError, UnknownIdError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
+from sumo_rl_drive.sim.neighbours import NeighbourQuery, Neighbours
 from sumo_rl_drive.sim.netfile import check_network_file
-from sumo_rl_drive.sim.neighbours import Neighbours, NeighbourQuery
 from sumo_rl_drive.sim.obstacles import Obstacles
 from sumo_rl_drive.sim.routing import Router
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
@@ -94,9 +94,9 @@ class SumoEngine:
     def __init__(self) -> None:
         self.api: Any = None
         self.config: SessionConfig | None = None
-        self.topology: Topology | None = None
-        self.traffic: BackgroundTraffic | None = None
-        self.router: Router | None = None
+        self._topology: Topology | None = None
+        self._traffic: BackgroundTraffic | None = None
+        self._router: Router | None = None
         self.front: dict[str, FrontVehicle] = {}
         self.obstacles: dict[str, Obstacles] = {}
         self.neighbours = NeighbourQuery(None)
@@ -106,6 +106,25 @@ class SumoEngine:
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
+
+    # ------------------------------------------------------------------ components
+    @property
+    def topology(self) -> Topology:
+        self._require()
+        assert self._topology is not None
+        return self._topology
+
+    @property
+    def traffic(self) -> BackgroundTraffic:
+        self._require()
+        assert self._traffic is not None
+        return self._traffic
+
+    @property
+    def router(self) -> Router:
+        self._require()
+        assert self._router is not None
+        return self._router
 
     # ------------------------------------------------------------------ lifecycle
     def start(self, config: SessionConfig, seed: int = 0) -> None:
@@ -122,12 +141,13 @@ class SumoEngine:
             self.api.start(["sumo", *sumo_args(config, self.seeds.sumo_seed)])
         except self.api.TraCIException as exc:  # pragma: no cover - message depends on SUMO
             raise SumoSessionError(f"SUMO could not load {config.network}: {exc}") from exc
-        self.topology = Topology.read(self.api)
-        if not self.topology.edges:
+        topology = Topology.read(self.api)
+        if not topology.edges:
             self.close()
             raise SumoSessionError(f"network {config.network} has no edges")
-        self.router = Router(self.api, self.topology)
-        self.traffic = BackgroundTraffic(self.api, self.topology)
+        self._topology = topology
+        self._router = Router(self.api, topology)
+        self._traffic = BackgroundTraffic(self.api, topology)
         self.neighbours = NeighbourQuery(self.api)
         self._begin_episode()
 
@@ -145,7 +165,6 @@ class SumoEngine:
         self._begin_episode()
 
     def _begin_episode(self) -> None:
-        assert self.traffic is not None and self.topology is not None
         self.counters = EpisodeCounters()
         self.front = {}
         self.obstacles = {}
@@ -157,7 +176,7 @@ class SumoEngine:
         if self.api is not None:
             try:
                 self.api.close()
-            except Exception:  # noqa: BLE001 - closing a dead simulation must not raise
+            except Exception:
                 pass
         self.api = None
 
@@ -169,14 +188,12 @@ class SumoEngine:
     def configure_traffic(self, config: TrafficConfig) -> None:
         """Background traffic from now on (vehicles are added or dropped over the next steps)."""
         self._traffic_config = config
-        assert self.traffic is not None
         self.traffic.configure(config)
 
     def populate_traffic(self) -> int:
         """Insert background vehicles up to the configured number now; returns the count."""
-        assert self.traffic is not None
         self.traffic.set_egos(self._egos)
-        self.traffic._fill(limit=None)
+        self.traffic.fill()
         return self.traffic.count()
 
     def add_vehicle(
@@ -194,8 +211,6 @@ class SumoEngine:
         Egos get front-vehicle and obstacle controllers and keep background traffic away at
         insertion.
         """
-        self._require()
-        assert self.topology is not None
         for e in edges:
             self.topology.edge(e)
         info = self.topology.edge(edges[0])
@@ -214,7 +229,6 @@ class SumoEngine:
         )
         if ego:
             self._egos = (*self._egos, vid)
-            assert self.traffic is not None
             self.traffic.set_egos(self._egos)
             front = FrontVehicle(self.api, self.topology, vid)
             front.configure(self._front_config.get(vid, FrontVehicleConfig()))
@@ -250,11 +264,8 @@ class SumoEngine:
         api = self.api
         api.simulationStep()
         teleports = api.simulation.getStartingTeleportNumber()
-        collisions = tuple(
-            (c.collider, c.victim, c.type) for c in api.simulation.getCollisions()
-        )
+        collisions = tuple((c.collider, c.victim, c.type) for c in api.simulation.getCollisions())
         arrived = tuple(api.simulation.getArrivedIDList())
-        assert self.traffic is not None
         self.traffic.after_step(arrived)
         for front in self.front.values():
             front.after_step()
@@ -280,7 +291,6 @@ class SumoEngine:
         return list(self.api.vehicle.getIDList())
 
     def get_topology(self) -> Topology:
-        assert self.topology is not None
         return self.topology
 
     def nearby(self, vid: str, radius: float = 100.0) -> Neighbours:

@@ -31,7 +31,7 @@ class UnknownIdError(KeyError, ValueError):
 
 
 class _PlainUnknownIdError(UnknownIdError):
-    def __init__(self, message: str) -> None:  # noqa: D107
+    def __init__(self, message: str) -> None:
         self.message = message
         KeyError.__init__(self, message)
 

@@ -54,9 +54,12 @@ class FrontVehicle:
         if self.ego not in self.api.vehicle.getIDList():
             self.remove()  # no ego, no front vehicle
             return
-        if self.present and self.vid not in self.api.vehicle.getIDList():
-            if self.vid not in self.api.simulation.getPendingVehicles():
-                self.present = False  # arrived or removed by SUMO
+        if (
+            self.present
+            and self.vid not in self.api.vehicle.getIDList()
+            and self.vid not in self.api.simulation.getPendingVehicles()
+        ):
+            self.present = False  # arrived or removed by SUMO
         if not self.present:
             rate = self.config.appear_rate
             if rate > 0 and self.rng.random() < rate * self.api.simulation.getDeltaT():

@@ -80,10 +80,7 @@ class NeighbourQuery:
         if not results:
             # a subscription made this step is filled at the next step; read directly once
             results = {
-                other: {
-                    v: _direct(api, other, v)
-                    for v in _vars(api)
-                }
+                other: {v: _direct(api, other, v) for v in _vars(api)}
                 for other in api.vehicle.getIDList()
                 if _within(api, vid, other, radius)
             }

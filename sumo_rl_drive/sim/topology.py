@@ -129,7 +129,9 @@ class Topology:
         return tuple(
             e
             for e in self.successors[from_edge]
-            if not (self.edges[e].to_node == info.from_node and self.edges[e].from_node == info.to_node)
+            if not (
+                self.edges[e].to_node == info.from_node and self.edges[e].from_node == info.to_node
+            )
         )
 
     def same_component(self, a: str, b: str) -> bool:

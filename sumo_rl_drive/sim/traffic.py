@@ -67,6 +67,10 @@ class BackgroundTraffic:
         """Vehicles near which no background vehicle is inserted."""
         self._egos = egos
 
+    def fill(self) -> None:
+        """Insert vehicles up to the target number now."""
+        self._fill(limit=None)
+
     def target(self) -> int:
         return self.config.target_count(self.topo.total_lane_length())
 
@@ -155,9 +159,7 @@ class BackgroundTraffic:
         self._counter += 1
         rid = f"{PREFIX}route.{vid}"
         self.api.route.add(rid, edges)
-        speed_factor = float(
-            np.clip(self.rng.normal(1.0, self.config.speed_factor_std), 0.6, 1.4)
-        )
+        speed_factor = float(np.clip(self.rng.normal(1.0, self.config.speed_factor_std), 0.6, 1.4))
         self.api.vehicle.add(
             vid,
             rid,

@@ -38,11 +38,11 @@ def _serve(conn: Connection) -> None:
                 target = target[part] if isinstance(target, dict) else getattr(target, part)
             result = target(*args, **kwargs) if callable(target) else target
             conn.send(("ok", result))
-        except BaseException as exc:  # noqa: BLE001 - everything goes back to the caller
+        except BaseException as exc:
             tb = traceback.format_exc()
             try:
                 conn.send(("err", (exc, tb)))
-            except Exception:  # noqa: BLE001 - unpicklable exception
+            except Exception:
                 conn.send(("err", (WorkerError(f"{type(exc).__name__}: {exc}"), tb)))
     conn.close()
 
@@ -101,11 +101,11 @@ class EngineWorker:
             raise WorkerError(f"simulation worker died during {path!r} (exit code {code})") from exc
         if status == "ok":
             return payload
-        exc, tb = payload
-        if isinstance(exc, BaseException):
-            exc.add_note(f"raised in the simulation worker:\n{tb}")
-            raise exc
-        raise WorkerError(str(exc))
+        error, tb = payload
+        if isinstance(error, BaseException):
+            error.add_note(f"raised in the simulation worker:\n{tb}")
+            raise error
+        raise WorkerError(str(error))
 
     @property
     def proxy(self) -> RemotePath:

@@ -15,7 +15,9 @@ from sumo_rl_drive.sim import BUNDLED_MAPS, resolve_network
 
 @pytest.fixture(scope="module")
 def nets() -> dict[str, sumolib.net.Net]:
-    return {m: sumolib.net.readNet(str(resolve_network(m)), withInternal=True) for m in BUNDLED_MAPS}
+    return {
+        m: sumolib.net.readNet(str(resolve_network(m)), withInternal=True) for m in BUNDLED_MAPS
+    }
 
 
 @pytest.mark.parametrize("name", BUNDLED_MAPS)
@@ -36,7 +38,9 @@ def _forward_loop(net: sumolib.net.Net, start: str) -> tuple[list[str], float]:
         assert len(outs) == 1, f"{edge.getID()} branches: {[e.getID() for e in outs]}"
         nxt = outs[0]
         conns = edge.getOutgoing()[nxt]
-        length += min(c.getViaLaneID() and net.getLane(c.getViaLaneID()).getLength() or 0 for c in conns)
+        length += min(
+            (c.getViaLaneID() and net.getLane(c.getViaLaneID()).getLength()) or 0 for c in conns
+        )
         if nxt.getID() == start:
             return edges, length
         edges.append(nxt.getID())
@@ -95,9 +99,7 @@ def test_highway_eight_overpass_has_no_junction(nets: dict[str, sumolib.net.Net]
     i, j = np.unravel_index(np.argmin(d), d.shape)
     assert d[i, j] < 2.0
     assert b[i, 2] - u[j, 2] >= 5.0
-    crossing_junctions = [
-        n for n in net.getNodes() if math.hypot(*n.getCoord()[:2]) < 50.0
-    ]
+    crossing_junctions = [n for n in net.getNodes() if math.hypot(*n.getCoord()[:2]) < 50.0]
     assert crossing_junctions == []
 
 
@@ -110,7 +112,7 @@ def test_long_straights(nets: dict[str, sumolib.net.Net]) -> None:
     ]
     assert len(straight) >= 2
     # 280 steps at a top speed of 200 km/h cover less than the straight (an upper bound)
-    assert 280 * 0.1 * 200 / 3.6 < min(e.getLength() for e in straight)
+    assert min(e.getLength() for e in straight) > 280 * 0.1 * 200 / 3.6
 
 
 def test_rural_junctions(nets: dict[str, sumolib.net.Net]) -> None:
@@ -135,7 +137,7 @@ def test_rural_junctions(nets: dict[str, sumolib.net.Net]) -> None:
     assert all(lane.getWidth() <= 3.25 for e in edges for lane in e.getLanes())
     unmarked = [e for e in edges if e.getParam("markings") == "none"]
     assert 2 <= len(unmarked) < len(edges)
-    directions = {c.getDirection() for e in edges for c in sum(e.getOutgoing().values(), [])}
+    directions = {c.getDirection() for e in edges for cs in e.getOutgoing().values() for c in cs}
     assert {"s", "l", "r"} <= directions
     assert "t" not in directions  # no U-turns
 

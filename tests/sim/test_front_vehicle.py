@@ -33,7 +33,9 @@ def test_front_vehicle_appears_changes_speed_and_leaves() -> None:
         assert front.present and front.appearances == 1
         e.step()
         # in the ego's lane, at the drawn distance ahead
-        assert s.call("vehicle", "getLaneIndex", front.vid) == s.call("vehicle", "getLaneIndex", "ego")
+        assert s.call("vehicle", "getLaneIndex", front.vid) == s.call(
+            "vehicle", "getLaneIndex", "ego"
+        )
         d = front.distance()
         assert d is not None and 25.0 < d < 45.0
         speeds = set()

@@ -1,0 +1,45 @@
+# sumo-rl-drive: `make train` and `make test` set everything up themselves.
+PYTHON ?= python3.11
+VENV := .venv
+PY := $(VENV)/bin/python
+PIP := $(PY) -m pip
+STAMP := $(VENV)/.setup-stamp
+EXTRAS ?= dev,video
+
+.PHONY: setup test train lint format bench networks overviews clean
+
+setup: $(STAMP)
+
+# Re-run the install only when the project's requirements change.
+$(STAMP): pyproject.toml constraints.txt
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (Python 3.11 is required)"; exit 1; }
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PIP) install --quiet --upgrade pip
+	$(PIP) install --quiet -c constraints.txt -e ".[$(EXTRAS)]"
+	touch $(STAMP)
+
+test: setup
+	$(PY) -m pytest -m "not slow" $(PYTEST_ARGS)
+
+train: setup
+	$(VENV)/bin/sumo-rl-drive demo
+
+lint: setup
+	$(VENV)/bin/ruff check sumo_rl_drive tests networks/tools
+	$(VENV)/bin/ruff format --check sumo_rl_drive tests networks/tools
+
+format: setup
+	$(VENV)/bin/ruff check --fix sumo_rl_drive tests networks/tools
+	$(VENV)/bin/ruff format sumo_rl_drive tests networks/tools
+
+bench: setup
+	$(VENV)/bin/sumo-rl-drive bench
+
+networks: setup
+	$(VENV)/bin/sumo-rl-drive networks build
+
+overviews: setup
+	$(VENV)/bin/sumo-rl-drive networks render --output docs/maps
+
+clean:
+	rm -rf $(VENV) .pytest_cache .ruff_cache .mypy_cache

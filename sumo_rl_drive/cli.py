@@ -1,0 +1,147 @@
+"""The ``sumo-rl-drive`` command."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+console = Console(width=None if sys.stdout.isatty() else 140)
+
+
+def _cmd_networks_build(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.maps import build_map
+
+    for name in args.maps:
+        out = build_map(name, Path(args.output) if args.output else None)
+        console.print(f"built {name} -> {out}")
+    return 0
+
+
+def _cmd_networks_render(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.maps.overview import render_overview
+
+    out_dir = Path(args.output)
+    for name in args.maps:
+        stem = Path(name).name.removesuffix(".gz").removesuffix(".net.xml")
+        out = render_overview(name, out_dir / f"{stem}.png", dpi=args.dpi)
+        console.print(f"rendered {name} -> {out}")
+    return 0
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.bench import bench_sim
+    from sumo_rl_drive.sim import TrafficConfig
+
+    rows = bench_sim(
+        tuple(args.maps),
+        resets=args.resets,
+        steps=args.steps,
+        traffic=TrafficConfig(density=args.density),
+    )
+    table = Table(title="simulation layer (one process)")
+    for col in (
+        "network",
+        "reset [ms]",
+        "reset+traffic [ms]",
+        "vehicles",
+        "empty step [µs]",
+        "traffic step [µs]",
+        "steps/s",
+        "× empty",
+    ):
+        table.add_column(col, justify="right")
+    for r in rows:
+        d = r.as_dict()
+        table.add_row(
+            r.network,
+            f"{r.reset_ms:.2f}",
+            f"{r.reset_traffic_ms:.2f}",
+            str(r.vehicles),
+            f"{r.empty_step_us:.1f}",
+            f"{r.traffic_step_us:.1f}",
+            f"{r.traffic_steps_per_s:,.0f}",
+            f"{d['traffic_vs_empty']:.1f}",
+        )
+    console.print(table)
+    if args.json:
+        Path(args.json).write_text(json.dumps([r.as_dict() for r in rows], indent=2))
+        console.print(f"wrote {args.json}")
+    return 0
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from sumo_rl_drive.sim import SumoSession, TrafficConfig
+
+    for name in args.maps:
+        with SumoSession(name, seed=args.seed) as s:
+            e = s.engine
+            e.configure_traffic(TrafficConfig(density=args.density))
+            s.reset(args.seed)
+            for _ in tqdm(range(args.steps), desc=f"traffic on {name}", unit="step"):
+                e.step()
+            c = e.counters
+            console.print(
+                f"{name}: {e.traffic.count()} vehicles, {c.steps} steps "
+                f"({c.steps * 0.1:.0f} s simulated), teleports {c.teleports}, "
+                f"SUMO collisions {c.collisions}, {e.traffic.stats}"
+            )
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from sumo_rl_drive.sim import BUNDLED_MAPS
+
+    maps = list(BUNDLED_MAPS)
+    p = argparse.ArgumentParser(prog="sumo-rl-drive", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+
+    net = sub.add_parser("networks", help="build or render the road networks")
+    net_sub = net.add_subparsers(dest="action", required=True)
+    b = net_sub.add_parser("build", help="netconvert the plain-XML sources into .net.xml")
+    b.add_argument("maps", nargs="*", default=maps, help="map names (default: all)")
+    b.add_argument("--output", help="output folder (default: next to the sources)")
+    b.set_defaults(func=_cmd_networks_build)
+    r = net_sub.add_parser("render", help="whole-map overview PNGs")
+    r.add_argument("maps", nargs="*", default=maps, help="map names or .net.xml paths")
+    r.add_argument("--output", default="docs/maps", help="output folder")
+    r.add_argument("--dpi", type=int, default=150)
+    r.set_defaults(func=_cmd_networks_render)
+
+    bench = sub.add_parser("bench", help="measure reset time and step cost")
+    bench.add_argument("--maps", nargs="*", default=maps)
+    bench.add_argument("--resets", type=int, default=30)
+    bench.add_argument("--steps", type=int, default=3000)
+    bench.add_argument("--density", type=float, default=2.0, help="traffic [veh/km/lane]")
+    bench.add_argument("--json", help="also write the results to this JSON file")
+    bench.set_defaults(func=_cmd_bench)
+
+    demo = sub.add_parser("demo", help="run background traffic on the maps")
+    demo.add_argument("--maps", nargs="*", default=maps)
+    demo.add_argument("--steps", type=int, default=3000)
+    demo.add_argument("--density", type=float, default=2.0, help="traffic [veh/km/lane]")
+    demo.add_argument("--seed", type=int, default=0)
+    demo.set_defaults(func=_cmd_demo)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    func: Callable[[argparse.Namespace], int] = args.func
+    try:
+        return func(args)
+    except (ValueError, RuntimeError, FileNotFoundError) as exc:
+        console.print(f"[red]error:[/red] {exc}")
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
