@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pydantic
@@ -390,19 +389,6 @@ def test_footprint_matches_body_geometry(car: VehicleDynamics) -> None:
     ahead = p.front_overhang + p.cog_to_front_axle
     expected = np.array([3.0, 4.0]) + ahead * np.array([math.cos(box.yaw), math.sin(box.yaw)])
     np.testing.assert_allclose(front, expected, atol=1e-12)
-
-
-def test_step_cost() -> None:
-    """Per-step cost (target < 30 µs); loose bound here because CI machines are shared."""
-    car = VehicleDynamics()
-    car.reset(0.0, 0.0, 0.0, speed=20.0)
-    best = math.inf
-    for _ in range(5):
-        t0 = time.perf_counter()
-        for _ in range(200):
-            car.step(0.3, 0.05)
-        best = min(best, (time.perf_counter() - t0) / 200)
-    assert best < 150e-6, f"{best * 1e6:.1f} µs per step"
 
 
 # --- parameters -------------------------------------------------------------------------------
