@@ -11,6 +11,7 @@ after ``episode_length`` steps. Discrete (3 actions: left, stay, right) or conti
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -20,6 +21,20 @@ import torch as th
 from gymnasium import spaces
 
 IMAGE_SIZE = 84
+_HERE = Path(__file__).parent
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Skip this folder's ``slow`` tests unless the ``-m`` expression names ``slow``.
+
+    The learning checks take many minutes on two cores; ``pytest -m slow tests/algos`` runs them.
+    """
+    if "slow" in (config.getoption("markexpr", default="") or ""):
+        return
+    skip = pytest.mark.skip(reason="slow learning check: run with -m slow")
+    for item in items:
+        if "slow" in item.keywords and _HERE in Path(str(item.path)).parents:
+            item.add_marker(skip)
 
 
 class TinyDictEnv(gym.Env[dict[str, np.ndarray], Any]):

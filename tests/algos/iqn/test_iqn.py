@@ -107,7 +107,7 @@ def test_loss_matches_hand_computation(double_q: bool) -> None:
                     y_j = reward + not_done * model.gamma * float(next_theta[j])
                     expected += rho(y_j - float(theta[i]), float(taus[b, i])) / 4
         expected /= 6
-    assert float(loss) == pytest.approx(expected, rel=1e-5)
+    assert loss.item() == pytest.approx(expected, rel=1e-5)
 
     loss.backward()
     assert all(p.grad is None for p in target.parameters())
