@@ -12,6 +12,8 @@ import time
 from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 
+import numpy as np
+
 from sumo_rl_drive.sim import BUNDLED_MAPS, SumoSession, TrafficConfig
 
 
@@ -78,4 +80,98 @@ def bench_sim(
             rows.append(
                 SimBenchRow(name, reset_ms, reset_traffic_ms, e.traffic.count(), empty_us, step_us)
             )
+    return rows
+
+
+@dataclass(frozen=True)
+class ResetOptionRow:
+    """Cost of one way of getting a clean episode state [ms] (median), and what it gives."""
+
+    network: str
+    option: str
+    median_ms: float
+    time_zero: bool  # simulation clock back at 0
+    reseeds_sumo: bool  # SUMO's random number generator re-seeded from the episode seed
+
+
+def bench_reset_options(
+    networks: tuple[str, ...] = BUNDLED_MAPS, repeats: int = 20, vehicles: int = 40
+) -> list[ResetOptionRow]:
+    """Measure the candidate reset mechanisms on each network, each after ``vehicles`` were
+    inserted and driven for 50 steps (libsumo in this process; needs a free libsumo slot)."""
+    from sumo_rl_drive.sim.session import inprocess_slot_taken
+
+    if inprocess_slot_taken():
+        raise RuntimeError("bench_reset_options needs this process's libsumo: close sessions")
+    rows: list[ResetOptionRow] = []
+    for name in networks:
+        rows += _reset_options_on(name, repeats, vehicles)
+    return rows
+
+
+def _reset_options_on(name: str, repeats: int, vehicles: int) -> list[ResetOptionRow]:
+    import os
+    import tempfile
+
+    from sumo_rl_drive.sim.engine import sumo_args
+
+    rows = []
+    with SumoSession(name, seed=0) as s:
+        api = s.engine.api
+        config = s.engine.config
+        assert config is not None
+        args = sumo_args(config, 1)
+        edges = s.engine.topology.largest_component()
+        rng = np.random.default_rng(0)
+        counter = iter(range(10**9))
+
+        def dirty() -> None:
+            added = 0
+            while added < vehicles:
+                a, b = (edges[int(i)] for i in rng.integers(len(edges), size=2))
+                route = api.simulation.findRoute(a, b)
+                if not route.edges:
+                    continue
+                k = next(counter)
+                api.route.add(f"bench.r{k}", route.edges)
+                api.vehicle.add(f"bench.v{k}", f"bench.r{k}", departPos="random_free")
+                added += 1
+            for _ in range(50):
+                api.simulationStep()
+
+        def remove_all() -> None:
+            for vid in api.vehicle.getIDList():
+                api.vehicle.remove(vid)
+            api.simulationStep()
+
+        def restart() -> None:
+            api.close()
+            api.start(["sumo", *args])
+
+        with tempfile.TemporaryDirectory() as tmp:
+            state = os.path.join(tmp, "empty.xml")
+            api.load(args)
+            api.simulation.saveState(state)
+            options: list[tuple[str, Callable[[], object], bool, bool]] = [
+                ("load (reload with --seed)", lambda: api.load(args), True, True),
+                ("close + start", restart, True, True),
+                (
+                    "loadState (empty, t=0)",
+                    lambda: api.simulation.loadState(state),
+                    True,
+                    False,
+                ),
+                ("remove all vehicles", remove_all, False, False),
+            ]
+            for label, fn, t0, reseeds in options:
+                times = []
+                for _ in range(repeats):
+                    dirty()
+                    t = time.perf_counter()
+                    fn()
+                    times.append(time.perf_counter() - t)
+                rows.append(
+                    ResetOptionRow(name, label, 1000 * statistics.median(times), t0, reseeds)
+                )
+            api.load(args)
     return rows

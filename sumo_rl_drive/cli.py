@@ -35,8 +35,19 @@ def _cmd_networks_render(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.bench import bench_sim
+    from sumo_rl_drive.bench import bench_reset_options, bench_sim
     from sumo_rl_drive.sim import TrafficConfig
+
+    if args.reset_options:
+        opts = bench_reset_options(tuple(args.maps))
+        t = Table(title="reset mechanisms (median, after 40 vehicles drove 50 steps)")
+        for col in ("network", "option", "median [ms]", "t = 0", "re-seeds SUMO"):
+            t.add_column(col)
+        for o in opts:
+            t.add_row(
+                o.network, o.option, f"{o.median_ms:.2f}", str(o.time_zero), str(o.reseeds_sumo)
+            )
+        console.print(t)
 
     rows = bench_sim(
         tuple(args.maps),
@@ -121,6 +132,9 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--steps", type=int, default=3000)
     bench.add_argument("--density", type=float, default=2.0, help="traffic [veh/km/lane]")
     bench.add_argument("--json", help="also write the results to this JSON file")
+    bench.add_argument(
+        "--reset-options", action="store_true", help="also compare the reset mechanisms"
+    )
     bench.set_defaults(func=_cmd_bench)
 
     demo = sub.add_parser("demo", help="run background traffic on the maps")
