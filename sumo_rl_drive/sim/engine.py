@@ -18,6 +18,7 @@ from sumo_rl_drive.sim.config import (
     SessionConfig,
     TrafficConfig,
 )
+from sumo_rl_drive.sim.egos import EGO_TYPE, EgoMove, EgoReport, EgoStep, StepReport
 from sumo_rl_drive.sim.errors import SumoSessionError, UnknownIdError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
 from sumo_rl_drive.sim.neighbours import NeighbourQuery, Neighbours
@@ -28,16 +29,6 @@ from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
 from sumo_rl_drive.sim.topology import Topology
 from sumo_rl_drive.sim.traffic import BackgroundTraffic
-
-
-@dataclass(frozen=True)
-class StepReport:
-    """What happened in one simulation step."""
-
-    time: float  # simulation time after the step [s]
-    teleports: int  # vehicles that started a teleport this step
-    collisions: tuple[tuple[str, str, str], ...]  # (collider, victim, type) reported by SUMO
-    arrived: tuple[str, ...]  # vehicles that left the simulation
 
 
 @dataclass
@@ -63,6 +54,8 @@ def sumo_args(config: SessionConfig, seed: int) -> list[str]:
         "true",
         "--collision.action",
         "warn",
+        "--collision.mingap-factor",
+        "0",
         "--collision.check-junctions",
         "true" if config.collision_check_junctions else "false",
         "--time-to-teleport",
@@ -236,6 +229,68 @@ class SumoEngine:
             obstacles = Obstacles(self.api, self.topology, vid)
             obstacles.configure(self._obstacle_config.get(vid, ObstacleConfig()))
             self.obstacles[vid] = obstacles
+
+    def add_ego(
+        self,
+        vid: str,
+        lane_id: str,
+        pos: float,
+        speed: float = 0.0,
+        length: float = 4.72,
+        width: float = 1.85,
+    ) -> None:
+        """Insert a learning vehicle at ``pos`` [m] on ``lane_id``, driven by our dynamics.
+
+        It is inserted at once (no insertion checks), with speed mode 0 and lane changes off:
+        SUMO never moves it on its own; :meth:`step_egos` places it each step, and background
+        traffic sees it, brakes for it and overtakes it.
+        """
+        lane = self.topology.lane(lane_id)
+        vt = self.api.vehicletype
+        if EGO_TYPE not in vt.getIDList():
+            vt.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+            vt.setColor(EGO_TYPE, (255, 255, 255, 255))
+            vt.setMinGap(EGO_TYPE, 0.0)  # getLeader gaps then start at the front bumper
+        vt.setLength(EGO_TYPE, length)
+        vt.setWidth(EGO_TYPE, width)
+        self.add_vehicle(vid, [lane.edge], lane.index, pos, speed, vtype=EGO_TYPE, ego=True)
+        self.api.vehicle.moveTo(vid, lane_id, pos)
+        self.api.vehicle.setSpeedMode(vid, 0)
+        self.api.vehicle.setLaneChangeMode(vid, 0)
+        self.api.vehicle.setSpeed(vid, speed)
+
+    def step_egos(self, moves: list[EgoMove], radius: float = 60.0) -> EgoStep:
+        """Place every ego (``moveToXY``, keepRoute 2), advance one step, report per ego.
+
+        Args:
+            moves: one :class:`EgoMove` per ego.
+            radius: neighbours within this distance [m] are reported.
+        """
+        veh = self.api.vehicle
+        for m in moves:
+            veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
+        report = self.step()
+        hits: dict[str, list[tuple[str, str]]] = {}
+        for collider, victim, kind in report.collisions:
+            hits.setdefault(collider, []).append((victim, kind))
+            hits.setdefault(victim, []).append((collider, kind))
+        out = {}
+        for m in moves:
+            vid = m.vid
+            leader = veh.getLeader(vid, 150.0) if vid in self._egos else None
+            leader_t = (str(leader[0]), float(leader[1])) if leader and leader[0] else None
+            front = self.front.get(vid)
+            obstacles = self.obstacles.get(vid)
+            out[vid] = EgoReport(
+                vid=vid,
+                neighbours=self.nearby(vid, radius),
+                leader=leader_t,
+                leader_speed=float(veh.getSpeed(leader_t[0])) if leader_t else 0.0,
+                front_present=bool(front and front.present),
+                obstacles=tuple(obstacles.obstacles()) if obstacles else (),
+                sumo_collisions=tuple(hits.get(vid, ())),
+            )
+        return EgoStep(report, out)
 
     def configure_front_vehicle(self, ego: str, config: FrontVehicleConfig) -> None:
         """Front-vehicle behaviour for ``ego`` (applies at once and after later resets)."""

@@ -1,0 +1,124 @@
+"""Action spaces as small objects, looked up by name.
+
+Continuous: ``Box(-1, 1)`` per controlled channel (throttle is unified: < 0 brakes).
+Discrete: relative control (thesis 3.2.4): each action adds an increment to the current
+absolute value, ``c = clip(c + a, -1, 1)``; one action per element of the product of the
+per-channel increment sets.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from gymnasium import spaces
+
+from sumo_rl_drive.envs.state import Controls
+
+INCREMENTS = (-0.1, -0.01, 0.0, 0.01, 0.1)
+
+
+class InvalidActionError(ValueError):
+    """An action outside the action space (NaN, out of range, wrong shape)."""
+
+
+@dataclass(frozen=True)
+class ActionSpec:
+    """Which channels the agent controls and how.
+
+    Attributes:
+        channels: controlled channels, a subset of ("throttle", "steer") in that order.
+        discrete: relative control with a Discrete space, else a continuous Box.
+        increments: per-channel increments of the discrete (relative) variant.
+    """
+
+    channels: tuple[str, ...]
+    discrete: bool = False
+    increments: tuple[float, ...] = INCREMENTS
+
+    def __post_init__(self) -> None:
+        for c in self.channels:
+            if c not in ("throttle", "steer"):
+                raise ValueError(f"unknown control channel {c!r} (throttle, steer)")
+
+    @property
+    def table(self) -> np.ndarray:
+        """The increments of each discrete action, (n_actions, n_channels)."""
+        return np.array(
+            list(itertools.product(self.increments, repeat=len(self.channels))), dtype=np.float64
+        )
+
+    def space(self) -> spaces.Space:
+        if self.discrete:
+            return spaces.Discrete(len(self.increments) ** len(self.channels))
+        n = len(self.channels)
+        return spaces.Box(-1.0, 1.0, shape=(n,), dtype=np.float32)
+
+    def apply(self, action: object, current: Controls, where: str = "") -> Controls:
+        """New absolute controls of the controlled channels (others keep their value).
+
+        Raises:
+            InvalidActionError: NaN, out of range, wrong shape or type; the message says which.
+        """
+        values = self._decode(action, current, where)
+        throttle, steer = current.throttle, current.steer
+        for c, v in zip(self.channels, values, strict=True):
+            if c == "throttle":
+                throttle = v
+            else:
+                steer = v
+        return Controls(throttle, steer)
+
+    def _decode(self, action: object, current: Controls, where: str) -> list[float]:
+        ctx = f" for {where}" if where else ""
+        if self.discrete:
+            n = len(self.increments) ** len(self.channels)
+            try:
+                index = int(np.asarray(action).item())
+            except (TypeError, ValueError):
+                raise InvalidActionError(
+                    f"action {action!r}{ctx} must be one integer in Discrete({n})"
+                ) from None
+            if not 0 <= index < n or float(np.asarray(action).item()) != index:
+                raise InvalidActionError(f"action {action!r}{ctx} is not in Discrete({n})")
+            inc = self.table[index]
+            cur = {"throttle": current.throttle, "steer": current.steer}
+            return [
+                min(max(cur[c] + d, -1.0), 1.0) for c, d in zip(self.channels, inc, strict=True)
+            ]
+        try:
+            arr = np.asarray(action, dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            raise InvalidActionError(f"action {action!r}{ctx} is not numeric") from None
+        if arr.shape != (len(self.channels),):
+            raise InvalidActionError(
+                f"action {action!r}{ctx} has shape {np.shape(action)}, expected "
+                f"({len(self.channels)},) = {self.channels}"
+            )
+        out = []
+        for c, v in zip(self.channels, arr, strict=True):
+            if not math.isfinite(v):
+                raise InvalidActionError(f"action{ctx}: {c} is {v} (must be finite)")
+            if not -1.0 - 1e-6 <= v <= 1.0 + 1e-6:
+                raise InvalidActionError(f"action{ctx}: {c} = {v} is outside [-1, 1]")
+            out.append(min(max(float(v), -1.0), 1.0))
+        return out
+
+
+ACTIONS: dict[str, tuple[str, ...]] = {
+    "steer": ("steer",),
+    "throttle": ("throttle",),
+    "throttle_steer": ("throttle", "steer"),
+}
+
+
+def make_action(name: str, action_type: str) -> ActionSpec:
+    """The action spec ``name`` (steer, throttle, throttle_steer) of ``action_type``
+    ("continuous" or "discrete")."""
+    if name not in ACTIONS:
+        raise ValueError(f"unknown action set {name!r}; known: {', '.join(ACTIONS)}")
+    if action_type not in ("continuous", "discrete"):
+        raise ValueError(f"action_type must be 'continuous' or 'discrete', got {action_type!r}")
+    return ActionSpec(ACTIONS[name], discrete=action_type == "discrete")

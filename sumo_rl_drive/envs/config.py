@@ -1,0 +1,85 @@
+"""Typed task configuration (what a scenario file holds), validated, units in every field."""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from sumo_rl_drive.sim.config import FrontVehicleConfig, ObstacleConfig, TrafficConfig
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+def _check_range(name: str, lo: float, hi: float) -> None:
+    if not lo <= hi:
+        raise ValueError(f"{name}: low ({lo}) must not exceed high ({hi})")
+
+
+class SpawnConfig(_Frozen):
+    """Spawn points: ``count`` points evenly spread along the road from ``lane``."""
+
+    lane: str = Field(description="lane id where the road to spread the points along starts")
+    count: int = Field(default=6, ge=1, le=100, description="number of spawn points")
+    spacing: float | None = Field(
+        default=None, gt=0.0, description="distance between points [m] (default: lap / count)"
+    )
+    speed: float = Field(default=0.0, ge=0.0, le=200.0, description="initial speed [km/h]")
+
+
+class ThrottleSchedule(_Frozen):
+    """A throttle the agent does not control: a random value held for a random time.
+
+    Above ``speed_limit`` the throttle is cut (0), so the car's speed stays in a range where
+    the steering task stays meaningful.
+    """
+
+    range: tuple[float, float] = Field(default=(0.1, 0.5), description="throttle values [-]")
+    interval: tuple[int, int] = Field(default=(30, 120), description="steps between changes")
+    speed_limit: float = Field(default=90.0, gt=0.0, description="throttle cut above [km/h]")
+
+    @model_validator(mode="after")
+    def _ok(self) -> ThrottleSchedule:
+        _check_range("range", *self.range)
+        _check_range("interval", *self.interval)
+        if not self.range[0] >= -1.0 and self.range[1] <= 1.0:
+            raise ValueError(f"range must lie in [-1, 1], got {self.range}")
+        if self.interval[0] < 1:
+            raise ValueError("interval must be at least 1 step")
+        return self
+
+
+class TaskConfig(_Frozen):
+    """One task: map, episode setup, limits, what the agent controls and sees."""
+
+    name: str = Field(description="task id, e.g. LaneKeeping-v0")
+    network: str = Field(description="bundled map name or SUMO network path")
+    controls: Literal["steer", "throttle", "throttle_steer"] = Field(
+        description="channels the agent controls"
+    )
+    observation: str = Field(description="observation vector name (observations.VECTORS)")
+    pixels: bool = Field(default=False, description="add the top-down image")
+    reward: str = Field(description="reward name (envs.rewards.REWARDS)")
+    spawn: SpawnConfig
+    time_limit: int = Field(default=3000, ge=1, description="steps before truncation")
+    max_offset: float = Field(
+        default=1.62, gt=0.0, description="lane offset ending the episode, inf for none [m]"
+    )
+    throttle: ThrottleSchedule | None = Field(
+        default=None, description="uncontrolled throttle (None: the agent's or fixed 0)"
+    )
+    traffic: TrafficConfig = Field(default_factory=lambda: TrafficConfig(density=0.0))
+    front_vehicle: FrontVehicleConfig = Field(default_factory=FrontVehicleConfig)
+    obstacles: ObstacleConfig = Field(default_factory=ObstacleConfig)
+    neighbour_radius: float = Field(default=60.0, gt=0.0, description="neighbours within [m]")
+
+    @model_validator(mode="after")
+    def _ok(self) -> TaskConfig:
+        if self.throttle is not None and "throttle" in self.controls:
+            raise ValueError("a throttle schedule only applies when the agent does not control it")
+        if math.isnan(self.max_offset):
+            raise ValueError("max_offset must be a number (inf for none)")
+        return self

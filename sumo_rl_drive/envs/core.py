@@ -1,0 +1,257 @@
+"""DrivingEnv: the Gymnasium env every task is built from.
+
+``step`` is a template: apply action → simulate → observe → reward → terminated/truncated →
+info. What differs between tasks (which controls the agent has, what it sees, how it is
+rewarded, schedules it does not control) lives in small objects chosen by the task config.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from sumo_rl_drive.envs.actions import ActionSpec, make_action
+from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.observations import VECTORS, PixelObservation, VectorObservation
+from sumo_rl_drive.envs.rewards import REWARDS
+from sumo_rl_drive.envs.spawn import spawn_points
+from sumo_rl_drive.envs.state import NO_FRONT_DISTANCE, Controls, DrivingState, Scene
+from sumo_rl_drive.road.base import LaneChange
+from sumo_rl_drive.road.sumo_map import SumoRoadMap
+from sumo_rl_drive.sim import SessionConfig, SumoSession, resolve_network
+from sumo_rl_drive.sim.egos import EgoReport
+from sumo_rl_drive.sim.obstacles import OBSTACLE_TYPE
+from sumo_rl_drive.sim.seeding import EpisodeSeeds
+from sumo_rl_drive.vehicle.collision import CollisionKind, check_collision, neighbour_boxes
+from sumo_rl_drive.vehicle.ego import EgoVehicle
+
+EGO = "ego"
+
+
+class ThrottleScheduler:
+    """Plays a :class:`ThrottleSchedule`: random throttle values held for random durations."""
+
+    def __init__(self, schedule: Any, rng: np.random.Generator) -> None:
+        self.schedule = schedule
+        self.rng = rng
+        self.value = 0.0
+        self._left = 0
+
+    def __call__(self, speed_kmh: float) -> float:
+        if self._left <= 0:
+            self.value = float(self.rng.uniform(*self.schedule.range))
+            lo, hi = self.schedule.interval
+            self._left = int(self.rng.integers(lo, hi + 1))
+        self._left -= 1
+        return 0.0 if speed_kmh > self.schedule.speed_limit else self.value
+
+
+class DrivingEnv(gym.Env[Any, Any]):
+    """A driving task on a SUMO network (see the task modules for each task's documentation).
+
+    Args:
+        config: the task.
+        action_type: "continuous" (Box) or "discrete" (relative control).
+        render_mode: None or "rgb_array" (top-down RGB view).
+        network: a SUMO network replacing the task's map.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(
+        self,
+        config: TaskConfig,
+        action_type: str = "continuous",
+        render_mode: str | None = None,
+        network: str | Path | None = None,
+    ) -> None:
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+        if network is not None:
+            config = config.model_copy(update={"network": str(network)})
+        self.config = config
+        self.render_mode = render_mode
+        self.net_path = resolve_network(config.network)
+        self.road = SumoRoadMap.from_network(self.net_path)
+        self.action_spec: ActionSpec = make_action(config.controls, action_type)
+        if config.observation not in VECTORS:
+            raise ValueError(f"unknown observation {config.observation!r}; known: {list(VECTORS)}")
+        if config.reward not in REWARDS:
+            raise ValueError(f"unknown reward {config.reward!r}; known: {list(REWARDS)}")
+        names = VECTORS[config.observation]
+        self._renderer: Any = None
+        if config.pixels:
+            self.observation_builder: VectorObservation | PixelObservation = PixelObservation(
+                names, self._scene_renderer()
+            )
+        else:
+            self.observation_builder = VectorObservation(names)
+        self.reward_fn = REWARDS[config.reward]
+        self.observation_space = self.observation_builder.space()
+        self.action_space = self.action_spec.space()
+        self.spawns = spawn_points(self.road, config.spawn.lane, config.spawn.count)
+        self.ego = EgoVehicle(EGO, self.road)
+        self.session: SumoSession | None = None
+        self.state: DrivingState | None = None
+        self._steps = 0
+        self._controls = Controls()
+        self._throttle: ThrottleScheduler | None = None
+
+    # ------------------------------------------------------------------ gymnasium API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[Any, dict[str, Any]]:
+        super().reset(seed=seed)
+        episode_seed = int(self.np_random.integers(2**31 - 1))
+        seeds = EpisodeSeeds(episode_seed)
+        session = self._session()
+        engine = session.engine
+        engine.configure_traffic(self.config.traffic)
+        engine.configure_front_vehicle(EGO, self.config.front_vehicle)
+        engine.configure_obstacles(EGO, self.config.obstacles)
+        session.reset(episode_seed)
+        rng = seeds.rng("env.spawn")
+        index = int(rng.integers(len(self.spawns)))
+        if options and "spawn" in options:
+            index = int(options["spawn"])
+        lane, s = self.spawns[index]
+        self.ego.place(lane, s, self.config.spawn.speed / 3.6)
+        front_lane, front_s = self.ego.front_position()
+        p = self.ego.params
+        engine.add_ego(EGO, front_lane, front_s, self.config.spawn.speed / 3.6, p.length, p.width)
+        engine.start_controllers()
+        engine.populate_traffic()
+        self._throttle = (
+            ThrottleScheduler(self.config.throttle, seeds.rng("env.throttle"))
+            if self.config.throttle is not None
+            else None
+        )
+        self._steps = 0
+        self._controls = Controls()
+        self._prev_lane = self.ego.last_lane
+        step = engine.step_egos([self.ego.sumo_move()], self.config.neighbour_radius)
+        self.state = self._make_state(step.egos[EGO], self._controls, self._controls, reset=True)
+        return self.observation_builder.observe(self.state), self._info(self.state)
+
+    def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        if self.state is None:
+            raise RuntimeError("call reset() before step()")
+        # 1. apply the action (and what the agent does not control)
+        prev = self._controls
+        controls = self.action_spec.apply(action, prev, where=self.config.name)
+        if self._throttle is not None:
+            controls = Controls(self._throttle(self.state.speed_kmh), controls.steer)
+        self._controls = controls
+        # 2. simulate
+        self.ego.drive(controls.throttle, controls.steer)
+        self.ego.locate()
+        assert self.session is not None
+        step = self.session.engine.step_egos([self.ego.sumo_move()], self.config.neighbour_radius)
+        self._steps += 1
+        # 3. observe, 4. reward, 5. end, 6. info
+        self.state = self._make_state(step.egos[EGO], controls, prev)
+        obs = self.observation_builder.observe(self.state)
+        reward = float(self.reward_fn(self.state))
+        terminated = self.state.terminal
+        truncated = self._steps >= self.config.time_limit and not terminated
+        return obs, reward, terminated, truncated, self._info(self.state)
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode != "rgb_array" or self.state is None:
+            return None
+        return self._scene_renderer().frame(self.state)
+
+    def close(self) -> None:
+        if self.session is not None:
+            self.session.close()
+            self.session = None
+
+    # ------------------------------------------------------------------ internals
+    def _session(self) -> SumoSession:
+        if self.session is None:
+            self.session = SumoSession(SessionConfig(network=self.net_path)).start()
+        return self.session
+
+    def _scene_renderer(self) -> Any:
+        if self._renderer is None:
+            from sumo_rl_drive.envs.rendering import SceneRenderer
+
+            self._renderer = SceneRenderer(self.road, self.config)
+        return self._renderer
+
+    def _make_state(
+        self, report: EgoReport, controls: Controls, prev: Controls, reset: bool = False
+    ) -> DrivingState:
+        ego = self.ego
+        vehicle = ego.dynamics.state
+        pose = ego.pose
+        box = ego.footprint()
+        n = report.neighbours
+        centres, yaws = neighbour_boxes(n)
+        scene = Scene(
+            box, ego.z, centres, yaws, n.length, n.width,
+            np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool),
+        )  # fmt: skip
+        collision = check_collision(box, n, self.road, ego.z, report.sumo_collisions)
+        if pose is not None:
+            offset, heading, width, lane = pose.offset, pose.heading_error, pose.width, pose.lane
+            curvature = self.road.curvature(pose.lane, pose.s)
+        else:
+            offset, heading, width, lane, curvature = math.inf, 0.0, 0.0, "", 0.0
+        lane_change = LaneChange.NONE
+        if not reset:
+            lane_change = self.road.lane_change(self._prev_lane, ego.last_lane)
+        self._prev_lane = ego.last_lane
+        off_road = pose is None or collision.kind is CollisionKind.OFF_ROAD
+        terminal = abs(offset) > self.config.max_offset or collision.happened or off_road
+        front_distance = NO_FRONT_DISTANCE
+        front_speed = 0.0
+        if report.leader is not None and report.leader[1] < NO_FRONT_DISTANCE:
+            front_distance = max(report.leader[1], 0.0)
+            front_speed = report.leader_speed * 3.6
+        return DrivingState(
+            vehicle=vehicle,
+            controls=controls,
+            prev_controls=prev,
+            lane=lane,
+            offset=offset,
+            heading_error=heading,
+            curvature=curvature,
+            lane_width=width,
+            lane_change=lane_change,
+            collision=collision,
+            off_road=off_road,
+            target_speed=math.nan,
+            front_distance=front_distance,
+            front_speed=front_speed,
+            instruction=0,
+            distance_to_target=math.nan,
+            success=False,
+            step=self._steps,
+            max_offset=self.config.max_offset,
+            terminal=terminal,
+            scene=scene,
+        )
+
+    def _info(self, s: DrivingState) -> dict[str, Any]:
+        return {
+            "offset": s.offset,
+            "heading_error": s.heading_error,
+            "speed": s.speed_kmh,
+            "target_speed": s.target_speed,
+            "front_distance": s.front_distance,
+            "collision": s.collision.kind.value,
+            "collided_with": s.collision.other,
+            "lane_change": s.lane_change.value,
+            "off_road": s.off_road,
+            "lane": s.lane,
+            "instruction": s.instruction,
+            "distance_to_target": s.distance_to_target,
+            "is_success": s.success,
+            "throttle": s.controls.throttle,
+            "steer": s.controls.steer,
+        }

@@ -1,0 +1,187 @@
+"""The road-geometry interface: a road map of lanes, independent of where the map comes from.
+
+SUMO networks are one backend (:mod:`sumo_rl_drive.road.sumo_map`); any other map source
+provides the same :class:`RoadMap` and everything above (vehicle, renderer, envs) works on it.
+
+Conventions: x east, y north [m]; yaw counter-clockwise from +x [rad]; lane index 0 = rightmost
+lane of its road; lateral offsets positive to the LEFT of the lane centre [m]; curvature
+positive where the lane bends to the left [1/m].
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from enum import Enum
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+
+
+class Marking(Enum):
+    """The line between two lanes, or at a lane's outer edge."""
+
+    NONE = "none"
+    DASHED = "dashed"
+    SOLID = "solid"
+
+
+class LaneChange(Enum):
+    """A lane change between two steps."""
+
+    NONE = "none"
+    LEFT = "left"
+    RIGHT = "right"
+
+
+@dataclass(frozen=True, eq=False)
+class Lane:
+    """One lane: its centre line, width and place in the road.
+
+    Attributes:
+        id: lane id (SUMO: ``<edge>_<index>``; internal junction lanes start with ``:``).
+        road: id of the road (SUMO edge) the lane belongs to.
+        index: 0 = rightmost lane of the road.
+        shape: centre line, (N, 3) points x, y, z [m].
+        width: [m].
+        length: along the centre line [m].
+        internal: a lane inside a junction.
+        markings: whether the road carries lane markings.
+        left: id of the lane to the left on the same road, or None.
+        right: id of the lane to the right on the same road, or None.
+        successors: lanes a vehicle can drive on to (internal lanes included).
+        predecessors: lanes leading onto this one.
+        next_straight: the successor a lane-following driver takes, or None at a road end.
+        prev_straight: the predecessor such a driver came from, or None.
+    """
+
+    id: str
+    road: str
+    index: int
+    shape: FloatArray
+    width: float
+    length: float
+    internal: bool
+    markings: bool
+    left: str | None
+    right: str | None
+    successors: tuple[str, ...]
+    predecessors: tuple[str, ...]
+    next_straight: str | None
+    prev_straight: str | None
+
+
+@dataclass(frozen=True)
+class LanePose:
+    """Where a pose is relative to a lane.
+
+    Attributes:
+        lane: the lane id.
+        s: distance along the lane centre line of the nearest centre point [m].
+        offset: signed lateral offset from the lane centre, positive to the left [m].
+        heading_error: angle from the lane tangent to the vehicle axis [rad], wrapped to
+            (-pi, pi]; positive when the vehicle points to the left of the lane direction.
+        lane_yaw: direction of the lane tangent at ``s`` [rad].
+        width: lane width [m].
+        distance: distance from the pose to the lane centre line [m] (3-D gaps ignored).
+    """
+
+    lane: str
+    s: float
+    offset: float
+    heading_error: float
+    lane_yaw: float
+    width: float
+    distance: float
+
+
+class RoadMap(ABC):
+    """A road network as lanes with geometry; answers where a pose is on it."""
+
+    lanes: dict[str, Lane]
+    junction_polygons: list[FloatArray]  # (K, 2) outlines of junction areas [m]
+
+    @property
+    @abstractmethod
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(xmin, ymin, xmax, ymax) of all lanes [m]."""
+
+    @abstractmethod
+    def locate(
+        self, x: float, y: float, yaw: float | None = None, z: float | None = None
+    ) -> LanePose | None:
+        """The lane a pose is on (right level at an overpass, right direction of travel).
+
+        ``yaw`` [rad] picks the lane whose direction is within 90 deg of it; ``z`` [m] drops
+        lanes on another level. None when no lane is within reach.
+        """
+
+    @abstractmethod
+    def curvature(self, lane: str, s: float, span: float = 20.0) -> float:
+        """Signed curvature [1/m] of the circle through the centre points at ``s`` and
+        ``span`` metres ahead and behind along the road."""
+
+    @abstractmethod
+    def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
+        """For (N, 2) points [m]: whether each lies on the drivable area (lanes, junctions)."""
+
+    def lane(self, lane_id: str) -> Lane:
+        try:
+            return self.lanes[lane_id]
+        except KeyError:
+            from sumo_rl_drive.sim.errors import UnknownIdError
+
+            raise UnknownIdError("lane", lane_id, self.lanes, "the road map") from None
+
+    def marking_left(self, lane_id: str) -> Marking:
+        """The line on the left edge of a lane."""
+        lane = self.lane(lane_id)
+        if lane.internal or not lane.markings:
+            return Marking.NONE
+        return Marking.DASHED if lane.left is not None else Marking.SOLID
+
+    def marking_right(self, lane_id: str) -> Marking:
+        """The line on the right edge of a lane."""
+        lane = self.lane(lane_id)
+        if lane.internal or not lane.markings:
+            return Marking.NONE
+        return Marking.DASHED if lane.right is not None else Marking.SOLID
+
+    def marking_between(self, a: str, b: str) -> Marking:
+        """The line between two lanes side by side on one road (SOLID across directions or
+        road edges, DASHED between lanes of one direction, NONE on unmarked roads)."""
+        la, lb = self.lane(a), self.lane(b)
+        if la.left == b:
+            return self.marking_left(a)
+        if la.right == b:
+            return self.marking_right(a)
+        if la.internal or lb.internal or not (la.markings and lb.markings):
+            return Marking.NONE
+        return Marking.SOLID
+
+    def lane_change(self, before: str | None, after: str | None) -> LaneChange:
+        """The lane change, if any, from lane ``before`` (previous step) to ``after``.
+
+        Across a road boundary the previous lane is first carried to the next road along the
+        lane-following successor, so driving on is no lane change; internal junction lanes
+        never count as a lane change.
+        """
+        if before is None or after is None or before == after:
+            return LaneChange.NONE
+        a, b = self.lane(before), self.lane(after)
+        if a.internal or b.internal:
+            return LaneChange.NONE
+        if a.road != b.road:
+            carried = a.next_straight
+            while carried is not None and self.lanes[carried].internal:
+                carried = self.lanes[carried].next_straight
+            if carried is None or self.lanes[carried].road != b.road:
+                return LaneChange.NONE
+            a = self.lanes[carried]
+        if b.index > a.index:
+            return LaneChange.LEFT
+        if b.index < a.index:
+            return LaneChange.RIGHT
+        return LaneChange.NONE

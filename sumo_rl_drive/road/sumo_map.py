@@ -1,0 +1,325 @@
+"""The SUMO-network backend of :class:`~sumo_rl_drive.road.base.RoadMap`.
+
+Read with sumolib (pure Python, no simulation needed, so any process can build it), then
+indexed for fast queries: every lane-centre segment of every lane (junction lanes included) is
+stored in flat numpy arrays and bucketed in a uniform grid, so a query projects a point onto the
+few segments of one grid cell at once (no Python loop over lanes).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from sumo_rl_drive.road.base import FloatArray, Lane, LanePose, RoadMap
+from sumo_rl_drive.sim.netfile import resolve_network
+
+CELL = 10.0  # grid cell size [m]
+REACH = 8.0  # a segment is indexed in every cell within this distance [m]
+LEVEL_TOLERANCE = 3.0  # lanes more than this above or below a query are another level [m]
+UNMARKED = {"none", "false", "0", "no"}
+PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than the nearest [m]
+
+
+def _wrap(a: NDArray[np.float64] | float) -> NDArray[np.float64] | float:
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
+class SumoRoadMap(RoadMap):
+    """Lanes of a SUMO network with a grid index over their centre-line segments.
+
+    Build with :meth:`from_network` (cached per file). Queries never call SUMO.
+    """
+
+    def __init__(self, lanes: dict[str, Lane], junctions: list[FloatArray], source: str) -> None:
+        self.lanes = lanes
+        self.junction_polygons = junctions
+        self.source = source
+        self._lane_ids = list(lanes)
+        self._lane_no = {lid: i for i, lid in enumerate(self._lane_ids)}
+        self._widths = np.array([lanes[k].width for k in self._lane_ids])
+        self._cum = {k: _cumulative(lanes[k].shape) for k in self._lane_ids}
+        self._build_segments()
+        self._build_grid()
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def from_network(cls, network: str | os.PathLike[str]) -> SumoRoadMap:
+        """Read a SUMO network (bundled map name or path); cached per resolved file."""
+        path = resolve_network(network)
+        return _cached(str(path), path.stat().st_mtime_ns)
+
+    @classmethod
+    def read(cls, path: Path) -> SumoRoadMap:
+        import sumolib
+
+        net = sumolib.net.readNet(str(path), withInternal=True)
+        lanes: dict[str, Lane] = {}
+        raw: dict[str, dict[str, object]] = {}
+        for edge in net.getEdges(withInternal=True):
+            internal = edge.getFunction() == "internal"
+            if edge.getFunction() not in ("", "normal", "internal"):
+                continue  # walking areas, crossings
+            markings = str(edge.getParam("markings", "")).lower() not in UNMARKED
+            edge_lanes = edge.getLanes()
+            for lane in edge_lanes:
+                shape = np.asarray(lane.getShape3D(), dtype=np.float64)
+                if shape.shape[1] == 2:
+                    shape = np.column_stack([shape, np.zeros(len(shape))])
+                if len(shape) < 2:
+                    continue
+                succ: list[str] = []
+                straight: tuple[tuple[int, int], str] | None = None
+                for conn in lane.getOutgoing():
+                    via = conn.getViaLaneID()
+                    target = via if via else conn.getToLane().getID()
+                    succ.append(target)
+                    rank = (
+                        0 if conn.getDirection() == "s" else 1,
+                        abs(conn.getToLane().getIndex() - lane.getIndex()),
+                    )
+                    if straight is None or rank < straight[0]:
+                        straight = (rank, target)
+                idx = lane.getIndex()
+                n = len(edge_lanes)
+                raw[lane.getID()] = {
+                    "road": edge.getID(),
+                    "index": idx,
+                    "shape": shape,
+                    "width": float(lane.getWidth()),
+                    "internal": internal,
+                    "markings": markings,
+                    "left": None if internal or idx + 1 >= n else edge_lanes[idx + 1].getID(),
+                    "right": None if internal or idx == 0 else edge_lanes[idx - 1].getID(),
+                    "succ": tuple(sorted(set(succ))),
+                    "next": straight[1] if straight else None,
+                }
+        preds: dict[str, list[str]] = {k: [] for k in raw}
+        prev_straight: dict[str, str] = {}
+        for lid, r in raw.items():
+            for s in r["succ"]:  # type: ignore[attr-defined]
+                if s in preds:
+                    preds[s].append(lid)
+            nxt = r["next"]
+            if isinstance(nxt, str) and nxt in raw and nxt not in prev_straight:
+                prev_straight[nxt] = lid
+        for lid, r in raw.items():
+            shape = r["shape"]
+            assert isinstance(shape, np.ndarray)
+            nxt = r["next"]
+            lanes[lid] = Lane(
+                id=lid,
+                road=str(r["road"]),
+                index=int(r["index"]),  # type: ignore[call-overload]
+                shape=shape,
+                width=float(r["width"]),  # type: ignore[arg-type]
+                length=float(_cumulative(shape)[-1]),
+                internal=bool(r["internal"]),
+                markings=bool(r["markings"]),
+                left=r["left"],  # type: ignore[arg-type]
+                right=r["right"],  # type: ignore[arg-type]
+                successors=tuple(s for s in r["succ"] if s in raw),  # type: ignore[attr-defined]
+                predecessors=tuple(sorted(preds[lid])),
+                next_straight=nxt if isinstance(nxt, str) and nxt in raw else None,
+                prev_straight=prev_straight.get(lid),
+            )
+        junctions = [
+            np.asarray(node.getShape(), dtype=np.float64)[:, :2]
+            for node in net.getNodes()
+            if len(node.getShape()) >= 3
+        ]
+        return cls(lanes, junctions, str(path))
+
+    def _build_segments(self) -> None:
+        p0, p1, lane_no, s0 = [], [], [], []
+        for lid in self._lane_ids:
+            shape = self.lanes[lid].shape
+            cum = self._cum[lid]
+            keep = np.diff(cum) > 1e-9
+            p0.append(shape[:-1][keep])
+            p1.append(shape[1:][keep])
+            s0.append(cum[:-1][keep])
+            lane_no.append(np.full(int(keep.sum()), self._lane_no[lid]))
+        self._p0 = np.concatenate(p0)
+        self._p1 = np.concatenate(p1)
+        self._seg_lane = np.concatenate(lane_no)
+        self._s0 = np.concatenate(s0)
+        d = self._p1[:, :2] - self._p0[:, :2]
+        self._len = np.linalg.norm(d, axis=1)
+        self._u = d / self._len[:, None]
+        self._yaw = np.arctan2(self._u[:, 1], self._u[:, 0])
+        self._seg_width = self._widths[self._seg_lane]
+        self._internal = np.array([self.lanes[k].internal for k in self._lane_ids])[self._seg_lane]
+
+    def _build_grid(self) -> None:
+        lo = np.minimum(self._p0[:, :2], self._p1[:, :2]) - REACH
+        hi = np.maximum(self._p0[:, :2], self._p1[:, :2]) + REACH
+        self._origin = lo.min(axis=0)
+        ilo = np.floor((lo - self._origin) / CELL).astype(int)
+        ihi = np.floor((hi - self._origin) / CELL).astype(int)
+        self._ny = int(ihi[:, 1].max()) + 1
+        cells: dict[int, list[int]] = {}
+        for seg, (a, b) in enumerate(zip(ilo, ihi, strict=True)):
+            for ix in range(a[0], b[0] + 1):
+                for iy in range(a[1], b[1] + 1):
+                    cells.setdefault(ix * self._ny + iy, []).append(seg)
+        self._grid = {k: np.asarray(v, dtype=np.int64) for k, v in cells.items()}
+        xs = np.concatenate([self._p0[:, 0], self._p1[:, 0]])
+        ys = np.concatenate([self._p0[:, 1], self._p1[:, 1]])
+        self._bounds = (float(xs.min()), float(ys.min()), float(xs.max()), float(ys.max()))
+        self._empty = np.zeros(0, dtype=np.int64)
+
+    # ------------------------------------------------------------------ queries
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        return self._bounds
+
+    def _candidates(self, x: float, y: float) -> NDArray[np.int64]:
+        ix = math.floor((x - self._origin[0]) / CELL)
+        iy = math.floor((y - self._origin[1]) / CELL)
+        if iy < 0 or iy >= self._ny:
+            return self._empty
+        return self._grid.get(ix * self._ny + iy, self._empty)
+
+    def _project(
+        self, seg: NDArray[np.int64], x: float, y: float
+    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Projection parameter t [m along the segment], signed lateral [m], distance [m]."""
+        dx = x - self._p0[seg, 0]
+        dy = y - self._p0[seg, 1]
+        ux, uy = self._u[seg, 0], self._u[seg, 1]
+        t = np.clip(dx * ux + dy * uy, 0.0, self._len[seg])
+        fx = dx - t * ux
+        fy = dy - t * uy
+        dist = np.hypot(fx, fy)
+        lateral = np.sign(ux * fy - uy * fx) * dist
+        return t, lateral, dist
+
+    def _level_ok(
+        self, seg: NDArray[np.int64], t: FloatArray, z: float | None
+    ) -> NDArray[np.bool_]:
+        if z is None:
+            return np.ones(len(seg), dtype=bool)
+        frac = t / self._len[seg]
+        zs = self._p0[seg, 2] + frac * (self._p1[seg, 2] - self._p0[seg, 2])
+        return np.abs(zs - z) < LEVEL_TOLERANCE
+
+    def locate(
+        self,
+        x: float,
+        y: float,
+        yaw: float | None = None,
+        z: float | None = None,
+        prefer: str | None = None,
+    ) -> LanePose | None:
+        """See :meth:`RoadMap.locate`. ``prefer``: a lane (e.g. the previous step's) kept, with
+        its successors, while the pose is within it; resolves overlapping junction lanes."""
+        seg = self._candidates(x, y)
+        if len(seg) == 0:
+            return None
+        t, lateral, dist = self._project(seg, x, y)
+        ok = self._level_ok(seg, t, z)
+        if yaw is not None:
+            ok &= np.cos(self._yaw[seg] - yaw) > 0.0
+        if not ok.any():
+            return None
+        score = np.where(ok, dist, np.inf)
+        if prefer is not None and prefer in self._lane_no:
+            # among lanes about as near as the nearest (overlapping junction lanes), keep the
+            # preferred lane or one it leads to
+            lanes = self.lanes[prefer]
+            keep = [self._lane_no[prefer], *(self._lane_no[s] for s in lanes.successors)]
+            mine = np.isin(self._seg_lane[seg], keep) & (score <= score.min() + PREFER_SLACK)
+            if mine.any():
+                score = np.where(mine, score, np.inf)
+        k = int(np.argmin(score))
+        best = int(seg[k])
+        lane_id = self._lane_ids[self._seg_lane[best]]
+        lane_yaw = float(self._yaw[best])
+        heading = float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0
+        return LanePose(
+            lane=lane_id,
+            s=float(self._s0[best] + t[k]),
+            offset=float(lateral[k]),
+            heading_error=heading,
+            lane_yaw=lane_yaw,
+            width=float(self._seg_width[best]),
+            distance=float(dist[k]),
+        )
+
+    def point_at(self, lane_id: str, s: float) -> tuple[float, float, float]:
+        """The centre-line point ``s`` [m] along ``lane_id``, continuing onto the lane-following
+        successor (s > length) or predecessor (s < 0); clamped where the road ends."""
+        lane = self.lanes[lane_id]
+        while s > lane.length and lane.next_straight is not None:
+            s -= lane.length
+            lane = self.lanes[lane.next_straight]
+        while s < 0.0 and lane.prev_straight is not None:
+            lane = self.lanes[lane.prev_straight]
+            s += lane.length
+        cum = self._cum[lane.id]
+        s = min(max(s, 0.0), float(cum[-1]))
+        shape = lane.shape
+        i = int(np.searchsorted(cum, s, side="right")) - 1
+        i = min(max(i, 0), len(cum) - 2)
+        seg = cum[i + 1] - cum[i]
+        f = (s - cum[i]) / seg if seg > 0 else 0.0
+        p = shape[i] + f * (shape[i + 1] - shape[i])
+        return float(p[0]), float(p[1]), float(p[2])
+
+    def curvature(self, lane: str, s: float, span: float = 20.0) -> float:
+        a = self.point_at(lane, s - span)
+        b = self.point_at(lane, s)
+        c = self.point_at(lane, s + span)
+        return circle_curvature(a[:2], b[:2], c[:2])
+
+    def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
+        pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+        out = np.zeros(len(pts), dtype=bool)
+        for i, (x, y) in enumerate(pts):
+            seg = self._candidates(float(x), float(y))
+            if len(seg):
+                t, _, dist = self._project(seg, float(x), float(y))
+                inside = (dist <= self._seg_width[seg] / 2 + 1e-6) & self._level_ok(seg, t, z)
+                if inside.any():
+                    out[i] = True
+                    continue
+            out[i] = self._in_junction(float(x), float(y))
+        return out
+
+    def _in_junction(self, x: float, y: float) -> bool:
+        import cv2
+
+        for poly in self.junction_polygons:
+            if cv2.pointPolygonTest(poly.astype(np.float32), (x, y), False) >= 0:
+                return True
+        return False
+
+
+def circle_curvature(
+    a: tuple[float, float], b: tuple[float, float], c: tuple[float, float]
+) -> float:
+    """Signed curvature [1/m] of the circle through a, b, c (positive: a→b→c turns left)."""
+    abx, aby = b[0] - a[0], b[1] - a[1]
+    acx, acy = c[0] - a[0], c[1] - a[1]
+    cross = abx * acy - aby * acx
+    la = math.hypot(abx, aby)
+    lb = math.hypot(c[0] - b[0], c[1] - b[1])
+    lc = math.hypot(acx, acy)
+    denom = la * lb * lc
+    return 0.0 if denom < 1e-9 else 2.0 * cross / denom
+
+
+def _cumulative(shape: FloatArray) -> FloatArray:
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(shape[:, :2], axis=0), axis=1))])
+
+
+@lru_cache(maxsize=8)
+def _cached(path: str, mtime_ns: int) -> SumoRoadMap:
+    del mtime_ns  # part of the cache key only
+    return SumoRoadMap.read(Path(path))

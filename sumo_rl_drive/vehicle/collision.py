@@ -1,0 +1,84 @@
+"""Collisions of an ego: oriented-box overlaps with nearby vehicles and obstacles, leaving the
+drivable road, and SUMO's own collision report as a second source."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+import numpy as np
+
+from sumo_rl_drive.road.base import RoadMap
+from sumo_rl_drive.sim.neighbours import Neighbours
+from sumo_rl_drive.sim.obstacles import OBSTACLE_TYPE
+from sumo_rl_drive.vehicle.geometry import (
+    Box2D,
+    centre_from_front_bumper,
+    overlaps_any,
+    yaw_from_sumo_angle,
+)
+
+
+class CollisionKind(Enum):
+    """What the ego collided with."""
+
+    NONE = "none"
+    VEHICLE = "vehicle"
+    OBSTACLE = "obstacle"
+    OFF_ROAD = "off_road"
+
+
+@dataclass(frozen=True)
+class Collision:
+    """The outcome of a collision check."""
+
+    kind: CollisionKind
+    other: str | None = None  # the vehicle or obstacle id
+    source: str = ""  # "boxes", "road" or "sumo"
+
+    @property
+    def happened(self) -> bool:
+        return self.kind is not CollisionKind.NONE
+
+
+NO_COLLISION = Collision(CollisionKind.NONE)
+
+
+def neighbour_boxes(n: Neighbours) -> tuple[np.ndarray, np.ndarray]:
+    """Body centres (N, 2) [m] and yaws (N,) [rad] of neighbours given at SUMO's front bumper."""
+    yaw = yaw_from_sumo_angle(n.angle)
+    cx, cy = centre_from_front_bumper(n.x, n.y, yaw, n.length)
+    return np.stack([cx, cy], axis=1), yaw
+
+
+def check_collision(
+    ego: Box2D,
+    neighbours: Neighbours,
+    road: RoadMap | None = None,
+    z: float | None = None,
+    sumo_reported: tuple[tuple[str, str], ...] = (),
+) -> Collision:
+    """Collision of the ego box with a neighbour (same level only), the road edge, or per SUMO.
+
+    Off road means a corner of the ego's body lies outside the drivable area (lanes and
+    junctions) of the ego's level.
+    """
+    if len(neighbours):
+        centres, yaws = neighbour_boxes(neighbours)
+        hit = overlaps_any(ego, centres, yaws, neighbours.length, neighbours.width)
+        if hit.any():
+            i = int(np.flatnonzero(hit)[0])
+            kind = (
+                CollisionKind.OBSTACLE
+                if neighbours.types[i] == OBSTACLE_TYPE
+                else CollisionKind.VEHICLE
+            )
+            return Collision(kind, neighbours.ids[i], "boxes")
+    if road is not None and not road.on_road(ego.corners(), z).all():
+        return Collision(CollisionKind.OFF_ROAD, None, "road")
+    for other, _kind in sumo_reported:
+        if other in neighbours.other_level:
+            continue
+        kind = CollisionKind.OBSTACLE if other.startswith("obstacle.") else CollisionKind.VEHICLE
+        return Collision(kind, other, "sumo")
+    return NO_COLLISION
