@@ -242,7 +242,7 @@ class DrivingEnv(gym.Env[Any, Any]):
             "offset": s.offset,
             "heading_error": s.heading_error,
             "speed": s.speed_kmh,
-            "target_speed": s.target_speed,
+            "target_speed": None if math.isnan(s.target_speed) else s.target_speed,
             "front_distance": s.front_distance,
             "collision": s.collision.kind.value,
             "collided_with": s.collision.other,
@@ -250,7 +250,9 @@ class DrivingEnv(gym.Env[Any, Any]):
             "off_road": s.off_road,
             "lane": s.lane,
             "instruction": s.instruction,
-            "distance_to_target": s.distance_to_target,
+            "distance_to_target": (
+                None if math.isnan(s.distance_to_target) else s.distance_to_target
+            ),
             "is_success": s.success,
             "throttle": s.controls.throttle,
             "steer": s.controls.steer,

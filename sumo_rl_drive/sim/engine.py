@@ -257,7 +257,6 @@ class SumoEngine:
         self.api.vehicle.moveTo(vid, lane_id, pos)
         self.api.vehicle.setSpeedMode(vid, 0)
         self.api.vehicle.setLaneChangeMode(vid, 0)
-        self.api.vehicle.setSpeed(vid, speed)
 
     def step_egos(self, moves: list[EgoMove], radius: float = 60.0) -> EgoStep:
         """Place every ego (``moveToXY``, keepRoute 2), advance one step, report per ego.

@@ -1,0 +1,150 @@
+"""Road geometry against libsumo's own answers and against the map's design."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from sumo_rl_drive.road import LaneChange, Marking, SumoRoadMap, circle_curvature
+from sumo_rl_drive.sim import SumoSession, UnknownIdError
+
+
+@pytest.fixture(scope="module")
+def eight() -> SumoRoadMap:
+    return SumoRoadMap.from_network("highway_eight")
+
+
+@pytest.fixture(scope="module")
+def rural() -> SumoRoadMap:
+    return SumoRoadMap.from_network("rural_junctions")
+
+
+def test_cached_per_file(eight: SumoRoadMap) -> None:
+    assert SumoRoadMap.from_network("highway_eight") is eight
+
+
+def test_circle_curvature_sign_and_value() -> None:
+    r = 50.0
+    pts = [(r * math.cos(a), r * math.sin(a)) for a in (-0.2, 0.0, 0.2)]  # counter-clockwise
+    assert circle_curvature(*pts) == pytest.approx(1 / r)
+    assert circle_curvature(*reversed(pts)) == pytest.approx(-1 / r)
+    assert circle_curvature((0, 0), (1, 0), (2, 0)) == 0.0
+
+
+CASES = [
+    ("east_1_1", 60.0, 0.8),  # a 170 m right curve
+    ("east_1_0", 100.0, -1.1),
+    ("west_2_2", 50.0, 1.3),  # a 150 m left curve
+    ("-west_2_0", 120.0, -0.4),
+    ("bridge_0", 300.0, 0.5),  # on the ramp of the overpass
+    ("underpass_2", 200.0, -1.7),  # straight
+]
+
+
+def test_offset_agrees_with_libsumo(eight: SumoRoadMap) -> None:
+    with SumoSession("highway_eight") as s:
+        e = s.engine
+        e.add_vehicle("probe", ["east_1"], lane=1, pos=20.0)
+        e.step()
+        s.call("vehicle", "setSpeedMode", "probe", 0)
+        for lane_id, pos, off in CASES:
+            lane = eight.lanes[lane_id]
+            x, y, _ = eight.point_at(lane_id, pos)
+            yaw = eight.locate(x, y, yaw=None).lane_yaw
+            px, py = x - off * math.sin(yaw), y + off * math.cos(yaw)
+            angle = 90.0 - math.degrees(yaw)
+            s.call("vehicle", "moveToXY", "probe", lane.road, lane.index, px, py, angle, 2)
+            e.step()
+            assert s.call("vehicle", "getLaneID", "probe") == lane_id
+            sx, sy = s.call("vehicle", "getPosition", "probe")
+            ours = eight.locate(sx, sy, yaw=yaw)
+            assert ours is not None and ours.lane == lane_id
+            sumo = s.call("vehicle", "getLateralLanePosition", "probe")
+            assert ours.offset == pytest.approx(sumo, abs=0.01), lane_id
+            assert ours.offset == pytest.approx(off, abs=0.01)
+            assert ours.heading_error == pytest.approx(0.0, abs=1e-6)
+
+
+def test_heading_error_sign(eight: SumoRoadMap) -> None:
+    x, y, _ = eight.point_at("underpass_1", 100.0)
+    lane_yaw = eight.locate(x, y).lane_yaw
+    left = eight.locate(x, y, yaw=lane_yaw + 0.1)
+    assert left is not None and left.heading_error == pytest.approx(0.1)
+
+
+@pytest.mark.parametrize(
+    "lane_id, radius, sign",
+    [("east_1_1", 170.0, -1), ("east_2_1", 270.0, -1), ("west_2_1", 150.0, 1)],
+)
+def test_curvature_on_the_arcs(eight: SumoRoadMap, lane_id: str, radius: float, sign: int) -> None:
+    lane = eight.lanes[lane_id]
+    # lanes of the forward direction lie right of the road centre line: lane 1 is 6 m off
+    centre_radius = radius + sign * 6.0
+    k = eight.curvature(lane_id, lane.length / 2)
+    assert k == pytest.approx(sign / centre_radius, rel=0.02)
+
+
+def test_curvature_continues_onto_the_next_lane(eight: SumoRoadMap) -> None:
+    # at the very end of the bridge (straight) the point 20 m ahead is on the east_1 arc
+    lane = eight.lanes["bridge_1"]
+    assert abs(eight.curvature("bridge_1", lane.length / 2)) < 1e-6
+    assert eight.curvature("bridge_1", lane.length - 1.0) < -1e-4
+
+
+def test_overpass_level_and_direction(eight: SumoRoadMap) -> None:
+    # the centre of the crossing, where the bridge is 8 m above the underpass
+    up = eight.locate(0.0, 0.0, yaw=math.radians(45.0), z=8.0)
+    down = eight.locate(0.0, 0.0, yaw=math.radians(135.0), z=0.0)
+    assert up is not None and up.lane.startswith("bridge_")
+    assert down is not None and down.lane.startswith("underpass_")
+    # the wrong level finds nothing of the other road; the other direction its own lanes
+    assert eight.locate(0.0, 0.0, yaw=math.radians(45.0), z=0.0).lane.startswith("-underpass")
+    back = eight.locate(0.0, 0.0, yaw=math.radians(225.0), z=8.0)
+    assert back is not None and back.lane.startswith("-bridge_")
+
+
+def test_on_road(eight: SumoRoadMap, rural: SumoRoadMap) -> None:
+    x, y, _ = eight.point_at("east_1_1", 50.0)
+    pts = np.array([[x, y], [x + 100.0, y + 100.0], [2000.0, 2000.0]])
+    assert eight.on_road(pts).tolist() == [True, False, False]
+    # a junction's interior counts as road
+    poly = rural.junction_polygons[0]
+    assert rural.on_road(poly.mean(axis=0, keepdims=True)).tolist() == [True]
+    # just outside the outer edge of the rightmost lane is off the road
+    lane = eight.lanes["underpass_0"]
+    x, y, _ = eight.point_at("underpass_0", 100.0)
+    yaw = eight.locate(x, y).lane_yaw
+    inside = (x + 1.9 * math.sin(yaw), y - 1.9 * math.cos(yaw))
+    outside = (x + 2.1 * math.sin(yaw), y - 2.1 * math.cos(yaw))
+    assert lane.width == 4.0
+    assert eight.on_road(np.array([inside, outside])).tolist() == [True, False]
+
+
+def test_lane_changes(eight: SumoRoadMap) -> None:
+    assert eight.lane_change("east_1_1", "east_1_2") is LaneChange.LEFT
+    assert eight.lane_change("east_1_1", "east_1_0") is LaneChange.RIGHT
+    assert eight.lane_change("east_1_1", "east_1_1") is LaneChange.NONE
+    # driving on to the next road is no lane change; changing while doing so is
+    assert eight.lane_change("east_1_1", "east_2_1") is LaneChange.NONE
+    assert eight.lane_change("east_1_1", "east_2_2") is LaneChange.LEFT
+    assert eight.lane_change(None, "east_2_2") is LaneChange.NONE
+
+
+def test_markings(eight: SumoRoadMap, rural: SumoRoadMap) -> None:
+    assert eight.marking_between("east_1_0", "east_1_1") is Marking.DASHED
+    assert eight.marking_right("east_1_0") is Marking.SOLID  # road edge
+    assert eight.marking_left("east_1_2") is Marking.SOLID  # towards the other direction
+    assert eight.marking_between("east_1_2", "-east_1_2") is Marking.SOLID
+    assert rural.marking_right("J00_J01_0") is Marking.NONE  # flagged without markings
+    assert rural.marking_between("J12_J22_0", "J12_J22_1") is Marking.DASHED
+
+
+def test_unknown_lane(eight: SumoRoadMap) -> None:
+    with pytest.raises(UnknownIdError, match="unknown lane 'east_1_9'"):
+        eight.lane("east_1_9")
+
+
+def test_locate_off_the_map(eight: SumoRoadMap) -> None:
+    assert eight.locate(5000.0, 5000.0) is None
