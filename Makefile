@@ -22,7 +22,7 @@ test: setup
 	$(PY) -m pytest -m "not slow" $(PYTEST_ARGS)
 
 train: setup
-	$(VENV)/bin/sumo-rl-drive demo
+	$(VENV)/bin/sumo-rl-drive train
 
 lint: setup
 	$(VENV)/bin/ruff check sumo_rl_drive tests networks/tools

@@ -107,6 +107,36 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_train(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.training import train
+
+    console.print(
+        f"training SAC on {args.task} for {args.steps:,} steps (seed {args.seed}); "
+        f"runs go to {args.out}"
+    )
+    result = train(args.task, args.steps, args.seed, Path(args.out), progress=not args.no_progress)
+    ev, base = result.evaluation, result.baseline
+    table = Table(title=f"{args.task}: evaluation over {ev.episodes} fixed-seed episodes")
+    for col in ("policy", "reward / step", "termination rate", "mean length"):
+        table.add_column(col, justify="right")
+    table.add_row(
+        f"SAC ({result.steps:,} steps)",
+        f"{ev.mean_reward_per_step:.3f}",
+        f"{ev.termination_rate:.0%}",
+        f"{ev.mean_length:.0f}",
+    )
+    if base is not None:
+        table.add_row(
+            "baseline controller",
+            f"{base.mean_reward_per_step:.3f}",
+            f"{base.termination_rate:.0%}",
+            f"{base.mean_length:.0f}",
+        )
+    console.print(table)
+    console.print(f"model: {result.model_path} (trained in {result.wall_s:.0f} s)")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from sumo_rl_drive.sim import BUNDLED_MAPS
 
@@ -136,6 +166,14 @@ def build_parser() -> argparse.ArgumentParser:
         "--reset-options", action="store_true", help="also compare the reset mechanisms"
     )
     bench.set_defaults(func=_cmd_bench)
+
+    tr = sub.add_parser("train", help="train SAC on a task, save it, evaluate it")
+    tr.add_argument("--task", default="LaneKeeping-v0")
+    tr.add_argument("--steps", type=int, default=40_000, help="environment steps")
+    tr.add_argument("--seed", type=int, default=0)
+    tr.add_argument("--out", default="runs", help="output folder")
+    tr.add_argument("--no-progress", action="store_true", help="no progress bar")
+    tr.set_defaults(func=_cmd_train)
 
     demo = sub.add_parser("demo", help="run background traffic on the maps")
     demo.add_argument("--maps", nargs="*", default=maps)

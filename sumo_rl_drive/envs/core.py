@@ -196,7 +196,7 @@ class DrivingEnv(gym.Env[Any, Any]):
             box, ego.z, centres, yaws, n.length, n.width,
             np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool),
         )  # fmt: skip
-        collision = check_collision(box, n, self.road, ego.z, report.sumo_collisions)
+        collision = check_collision(box, n, self.road, ego.z, report.sumo_collisions, pose)
         if pose is not None:
             offset, heading, width, lane = pose.offset, pose.heading_error, pose.width, pose.lane
             curvature = self.road.curvature(pose.lane, pose.s)

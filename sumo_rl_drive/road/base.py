@@ -10,6 +10,7 @@ positive where the lane bends to the left [1/m].
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from enum import Enum
@@ -123,9 +124,44 @@ class RoadMap(ABC):
         """Signed curvature [1/m] of the circle through the centre points at ``s`` and
         ``span`` metres ahead and behind along the road."""
 
+    def height_at(self, lane: str, s: float) -> float:
+        """Height of the lane centre at ``s`` [m] (0 for flat maps)."""
+        return 0.0
+
     @abstractmethod
     def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
         """For (N, 2) points [m]: whether each lies on the drivable area (lanes, junctions)."""
+
+    def box_on_road(
+        self,
+        x: float,
+        y: float,
+        yaw: float,
+        length: float,
+        width: float,
+        pose: LanePose | None = None,
+        z: float | None = None,
+    ) -> bool:
+        """Whether a body (centre x, y [m], yaw [rad], length, width [m]) lies entirely on the
+        drivable area.
+
+        With the centre's lane ``pose``, a body that lies within that lane is accepted without a
+        map query (the common case); otherwise each corner is checked with :meth:`on_road`.
+        """
+        if pose is not None:
+            rel = yaw - pose.lane_yaw
+            extent = 0.5 * length * abs(math.sin(rel)) + 0.5 * width * abs(math.cos(rel))
+            if abs(pose.offset) + extent <= pose.width / 2:
+                return True
+        c, s = math.cos(yaw), math.sin(yaw)
+        hl, hw = 0.5 * length, 0.5 * width
+        corners = np.array(
+            [
+                (x + c * a - s * b, y + s * a + c * b)
+                for a, b in ((hl, -hw), (hl, hw), (-hl, hw), (-hl, -hw))
+            ]
+        )
+        return bool(self.on_road(corners, z).all())
 
     def lane(self, lane_id: str) -> Lane:
         try:

@@ -23,6 +23,7 @@ CELL = 10.0  # grid cell size [m]
 REACH = 8.0  # a segment is indexed in every cell within this distance [m]
 LEVEL_TOLERANCE = 3.0  # lanes more than this above or below a query are another level [m]
 UNMARKED = {"none", "false", "0", "no"}
+CURVATURE_STEP = 1.0  # sampling of the curvature profile along a lane [m]
 PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than the nearest [m]
 
 
@@ -44,6 +45,12 @@ class SumoRoadMap(RoadMap):
         self._lane_no = {lid: i for i, lid in enumerate(self._lane_ids)}
         self._widths = np.array([lanes[k].width for k in self._lane_ids])
         self._cum = {k: _cumulative(lanes[k].shape) for k in self._lane_ids}
+        self._keep = {  # a lane and the lanes it leads to, as lane numbers
+            k: np.array([self._lane_no[k], *(self._lane_no[s] for s in lanes[k].successors)])
+            for k in self._lane_ids
+        }
+        self._curvature: dict[str, tuple[FloatArray, FloatArray]] = {}
+        self._flat_lanes = {k for k, v in lanes.items() if np.abs(v.shape[:, 2]).max() == 0.0}
         self._build_segments()
         self._build_grid()
 
@@ -169,6 +176,9 @@ class SumoRoadMap(RoadMap):
                 for iy in range(a[1], b[1] + 1):
                     cells.setdefault(ix * self._ny + iy, []).append(seg)
         self._grid = {k: np.asarray(v, dtype=np.int64) for k, v in cells.items()}
+        seg_zmax = np.maximum(np.abs(self._p0[:, 2]), np.abs(self._p1[:, 2]))
+        # cells where every segment lies at ground level need no level check near z = 0
+        self._flat_cells = {k for k, v in self._grid.items() if seg_zmax[v].max() < 0.5}
         xs = np.concatenate([self._p0[:, 0], self._p1[:, 0]])
         ys = np.concatenate([self._p0[:, 1], self._p1[:, 1]])
         self._bounds = (float(xs.min()), float(ys.min()), float(xs.max()), float(ys.max()))
@@ -179,12 +189,13 @@ class SumoRoadMap(RoadMap):
     def bounds(self) -> tuple[float, float, float, float]:
         return self._bounds
 
-    def _candidates(self, x: float, y: float) -> NDArray[np.int64]:
+    def _cell(self, x: float, y: float) -> int:
         ix = math.floor((x - self._origin[0]) / CELL)
         iy = math.floor((y - self._origin[1]) / CELL)
-        if iy < 0 or iy >= self._ny:
-            return self._empty
-        return self._grid.get(ix * self._ny + iy, self._empty)
+        return -1 if iy < 0 or iy >= self._ny or ix < 0 else ix * self._ny + iy
+
+    def _candidates(self, x: float, y: float) -> NDArray[np.int64]:
+        return self._grid.get(self._cell(x, y), self._empty)
 
     def _project(
         self, seg: NDArray[np.int64], x: float, y: float
@@ -201,9 +212,9 @@ class SumoRoadMap(RoadMap):
         return t, lateral, dist
 
     def _level_ok(
-        self, seg: NDArray[np.int64], t: FloatArray, z: float | None
+        self, seg: NDArray[np.int64], t: FloatArray, z: float | None, cell: int = -1
     ) -> NDArray[np.bool_]:
-        if z is None:
+        if z is None or (cell in self._flat_cells and abs(z) < LEVEL_TOLERANCE - 0.5):
             return np.ones(len(seg), dtype=bool)
         frac = t / self._len[seg]
         zs = self._p0[seg, 2] + frac * (self._p1[seg, 2] - self._p0[seg, 2])
@@ -219,11 +230,12 @@ class SumoRoadMap(RoadMap):
     ) -> LanePose | None:
         """See :meth:`RoadMap.locate`. ``prefer``: a lane (e.g. the previous step's) kept, with
         its successors, while the pose is within it; resolves overlapping junction lanes."""
-        seg = self._candidates(x, y)
+        cell = self._cell(x, y)
+        seg = self._grid.get(cell, self._empty)
         if len(seg) == 0:
             return None
         t, lateral, dist = self._project(seg, x, y)
-        ok = self._level_ok(seg, t, z)
+        ok = self._level_ok(seg, t, z, cell)
         if yaw is not None:
             ok &= np.cos(self._yaw[seg] - yaw) > 0.0
         if not ok.any():
@@ -232,9 +244,9 @@ class SumoRoadMap(RoadMap):
         if prefer is not None and prefer in self._lane_no:
             # among lanes about as near as the nearest (overlapping junction lanes), keep the
             # preferred lane or one it leads to
-            lanes = self.lanes[prefer]
-            keep = [self._lane_no[prefer], *(self._lane_no[s] for s in lanes.successors)]
-            mine = np.isin(self._seg_lane[seg], keep) & (score <= score.min() + PREFER_SLACK)
+            keep = self._keep[prefer]
+            mine = (self._seg_lane[seg][:, None] == keep[None, :]).any(axis=1)
+            mine &= score <= score.min() + PREFER_SLACK
             if mine.any():
                 score = np.where(mine, score, np.inf)
         k = int(np.argmin(score))
@@ -273,19 +285,44 @@ class SumoRoadMap(RoadMap):
         return float(p[0]), float(p[1]), float(p[2])
 
     def curvature(self, lane: str, s: float, span: float = 20.0) -> float:
+        """See :meth:`RoadMap.curvature`. For the default span the curvature is sampled every
+        CURVATURE_STEP metres along each lane once and interpolated linearly."""
+        if span != 20.0:
+            return self.exact_curvature(lane, s, span)
+        profile = self._curvature.get(lane)
+        if profile is None:
+            length = self.lanes[lane].length
+            n = max(2, math.ceil(length / CURVATURE_STEP) + 1)
+            grid = np.linspace(0.0, length, n)
+            values = np.array([self.exact_curvature(lane, float(g), span) for g in grid])
+            profile = self._curvature[lane] = (grid, values)
+        grid, values = profile
+        return float(np.interp(s, grid, values))
+
+    def exact_curvature(self, lane: str, s: float, span: float = 20.0) -> float:
+        """The curvature [1/m] of the circle through the centre points at ``s`` and ``span``
+        metres ahead and behind along the road, computed from the geometry."""
         a = self.point_at(lane, s - span)
         b = self.point_at(lane, s)
         c = self.point_at(lane, s + span)
         return circle_curvature(a[:2], b[:2], c[:2])
 
+    def height_at(self, lane: str, s: float) -> float:
+        """Height of the lane centre at ``s`` [m]."""
+        if lane in self._flat_lanes:
+            return 0.0
+        return self.point_at(lane, s)[2]
+
     def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
         pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         out = np.zeros(len(pts), dtype=bool)
         for i, (x, y) in enumerate(pts):
-            seg = self._candidates(float(x), float(y))
+            cell = self._cell(float(x), float(y))
+            seg = self._grid.get(cell, self._empty)
             if len(seg):
                 t, _, dist = self._project(seg, float(x), float(y))
-                inside = (dist <= self._seg_width[seg] / 2 + 1e-6) & self._level_ok(seg, t, z)
+                inside = dist <= self._seg_width[seg] / 2 + 1e-6
+                inside &= self._level_ok(seg, t, z, cell)
                 if inside.any():
                     out[i] = True
                     continue

@@ -106,7 +106,13 @@ def _direct(api: Any, vid: str, var: int) -> Any:
     return getter(vid)
 
 
+_EMPTY = np.zeros(0, dtype=float)
+_NONE = Neighbours((), _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, (), ())
+
+
 def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbours:
+    if len(results) <= 1 and (not results or vid in results):
+        return _NONE
     tc = api.constants
     ego = results.get(vid)
     ex, ey, ez = ego[tc.VAR_POSITION3D] if ego else api.vehicle.getPosition3D(vid)

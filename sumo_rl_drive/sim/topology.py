@@ -55,6 +55,7 @@ class Topology:
     lanes: dict[str, LaneInfo]
     successors: dict[str, tuple[str, ...]] = field(default_factory=dict)
     component: dict[str, int] = field(default_factory=dict)
+    lane_length_total: float = 0.0  # sum of the lengths of all lanes of normal edges [m]
 
     @classmethod
     def read(cls, api: Any) -> Topology:
@@ -100,6 +101,7 @@ class Topology:
                     succ[lane.edge].add(to_edge)
         self.successors = {e: tuple(sorted(s)) for e, s in succ.items()}
         self.component = _strongly_connected(self.successors)
+        self.lane_length_total = sum(lane.length for lane in self.lanes.values())
 
     # ------------------------------------------------------------------ lookups
     def edge(self, eid: str) -> EdgeInfo:
@@ -149,7 +151,7 @@ class Topology:
 
     def total_lane_length(self) -> float:
         """Sum of the lengths of all lanes of normal edges [m]."""
-        return sum(lane.length for lane in self.lanes.values())
+        return self.lane_length_total
 
 
 def _strongly_connected(graph: dict[str, tuple[str, ...]]) -> dict[str, int]:

@@ -8,7 +8,7 @@ from enum import Enum
 
 import numpy as np
 
-from sumo_rl_drive.road.base import RoadMap
+from sumo_rl_drive.road.base import LanePose, RoadMap
 from sumo_rl_drive.sim.neighbours import Neighbours
 from sumo_rl_drive.sim.obstacles import OBSTACLE_TYPE
 from sumo_rl_drive.vehicle.geometry import (
@@ -42,10 +42,14 @@ class Collision:
 
 
 NO_COLLISION = Collision(CollisionKind.NONE)
+_NO_CENTRES = np.zeros((0, 2))
+_NO_YAWS = np.zeros(0)
 
 
 def neighbour_boxes(n: Neighbours) -> tuple[np.ndarray, np.ndarray]:
     """Body centres (N, 2) [m] and yaws (N,) [rad] of neighbours given at SUMO's front bumper."""
+    if not len(n):
+        return _NO_CENTRES, _NO_YAWS
     yaw = yaw_from_sumo_angle(n.angle)
     cx, cy = centre_from_front_bumper(n.x, n.y, yaw, n.length)
     return np.stack([cx, cy], axis=1), yaw
@@ -57,11 +61,12 @@ def check_collision(
     road: RoadMap | None = None,
     z: float | None = None,
     sumo_reported: tuple[tuple[str, str], ...] = (),
+    pose: LanePose | None = None,
 ) -> Collision:
     """Collision of the ego box with a neighbour (same level only), the road edge, or per SUMO.
 
     Off road means a corner of the ego's body lies outside the drivable area (lanes and
-    junctions) of the ego's level.
+    junctions) of the ego's level; ``pose`` (the ego centre's lane pose) speeds that up.
     """
     if len(neighbours):
         centres, yaws = neighbour_boxes(neighbours)
@@ -74,7 +79,9 @@ def check_collision(
                 else CollisionKind.VEHICLE
             )
             return Collision(kind, neighbours.ids[i], "boxes")
-    if road is not None and not road.on_road(ego.corners(), z).all():
+    if road is not None and not road.box_on_road(
+        ego.x, ego.y, ego.yaw, ego.length, ego.width, pose, z
+    ):
         return Collision(CollisionKind.OFF_ROAD, None, "road")
     for other, _kind in sumo_reported:
         if other in neighbours.other_level:

@@ -68,7 +68,7 @@ class EgoVehicle:
         pose = self.road.locate(box.x, box.y, yaw=box.yaw, z=self.z, prefer=prefer)
         if pose is not None:
             lane = self.road.lane(pose.lane)
-            self.z = self.road.point_at(pose.lane, pose.s)[2]
+            self.z = self.road.height_at(pose.lane, pose.s)
             if not lane.internal:
                 self.last_lane = pose.lane
         self.pose = pose
