@@ -175,3 +175,85 @@ def _reset_options_on(name: str, repeats: int, vehicles: int) -> list[ResetOptio
                 )
             api.load(args)
     return rows
+
+
+@dataclass(frozen=True)
+class EnvBenchRow:
+    """Throughput of one registered env with random actions (one process)."""
+
+    task: str
+    steps: int
+    step_us: float  # mean time of env.step (resets excluded) [µs]
+    resets: int
+    reset_ms: float  # median time of env.reset [ms]
+    floor_step_us: float  # libsumo floor on the same map: moveToXY + simulationStep [µs]
+
+    @property
+    def steps_per_s(self) -> float:
+        return 1e6 / self.step_us
+
+    def as_dict(self) -> dict[str, float | int | str]:
+        d = asdict(self)
+        d["steps_per_s"] = self.steps_per_s
+        d["vs_floor"] = self.step_us / self.floor_step_us
+        return d
+
+
+def _libsumo_floor(network: str, steps: int) -> float:
+    """µs per step of the least any env on SUMO does: move one vehicle, step."""
+    import math
+
+    with SumoSession(network, seed=0) as s:
+        e = s.engine
+        lane = next(iter(e.topology.lanes))
+        e.add_ego("floor", lane, 10.0)
+        e.step()
+        api = e.api
+        x, y = api.vehicle.getPosition("floor")
+        angle = api.vehicle.getAngle("floor")
+        t = time.perf_counter()
+        for i in range(steps):
+            d = 0.5 * i / steps
+            api.vehicle.moveToXY(
+                "floor", "", -1, x + d * math.sin(math.radians(angle)), y, angle, 2, 5.0
+            )
+            api.simulationStep()
+        return 1e6 * (time.perf_counter() - t) / steps
+
+
+def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
+    """Time ``steps`` env steps with random actions; resets are timed apart."""
+    import gymnasium as gym
+
+    import sumo_rl_drive  # noqa: F401  (registers the envs)
+    from sumo_rl_drive.envs import NAMESPACE
+
+    env = gym.make(f"{NAMESPACE}/{task}").unwrapped
+    try:
+        env.action_space.seed(seed)
+        reset_times = []
+        t = time.perf_counter()
+        env.reset(seed=seed)
+        reset_times.append(time.perf_counter() - t)
+        step_time = 0.0
+        for _ in range(steps):
+            action = env.action_space.sample()
+            t = time.perf_counter()
+            _, _, term, trunc, _ = env.step(action)
+            step_time += time.perf_counter() - t
+            if term or trunc:
+                t = time.perf_counter()
+                env.reset()
+                reset_times.append(time.perf_counter() - t)
+        network = env.config.network
+    finally:
+        env.close()
+    floor = _libsumo_floor(network, steps)
+    return EnvBenchRow(
+        task,
+        steps,
+        1e6 * step_time / steps,
+        len(reset_times),
+        1000 * statistics.median(reset_times),
+        floor,
+    )

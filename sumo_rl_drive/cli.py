@@ -35,8 +35,25 @@ def _cmd_networks_render(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.bench import bench_reset_options, bench_sim
+    from sumo_rl_drive.bench import bench_env, bench_reset_options, bench_sim
     from sumo_rl_drive.sim import TrafficConfig
+
+    results: dict[str, object] = {}
+    if args.tasks:
+        env_rows = [bench_env(t, steps=args.steps) for t in args.tasks]
+        et = Table(title="environments, random actions (one process; resets timed apart)")
+        for col in (
+            "task", "steps/s", "step [µs]", "reset [ms]", "libsumo floor [µs]", "× floor",
+        ):  # fmt: skip
+            et.add_column(col, justify="right")
+        for row in env_rows:
+            d = row.as_dict()
+            et.add_row(
+                row.task, f"{row.steps_per_s:,.0f}", f"{row.step_us:.0f}",
+                f"{row.reset_ms:.1f}", f"{row.floor_step_us:.0f}", f"{d['vs_floor']:.1f}",
+            )  # fmt: skip
+        console.print(et)
+        results["envs"] = [r.as_dict() for r in env_rows]
 
     if args.reset_options:
         opts = bench_reset_options(tuple(args.maps))
@@ -80,8 +97,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             f"{d['traffic_vs_empty']:.1f}",
         )
     console.print(table)
+    results["sim"] = [r.as_dict() for r in rows]
     if args.json:
-        Path(args.json).write_text(json.dumps([r.as_dict() for r in rows], indent=2))
+        Path(args.json).write_text(json.dumps(results, indent=2))
         console.print(f"wrote {args.json}")
     return 0
 
@@ -158,6 +176,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser("bench", help="measure reset time and step cost")
     bench.add_argument("--maps", nargs="*", default=maps)
+    bench.add_argument(
+        "--tasks",
+        nargs="*",
+        default=["LaneKeeping-v0", "LaneKeepingPixels-v0"],
+        help="registered tasks to time (none: skip)",
+    )
     bench.add_argument("--resets", type=int, default=30)
     bench.add_argument("--steps", type=int, default=3000)
     bench.add_argument("--density", type=float, default=2.0, help="traffic [veh/km/lane]")

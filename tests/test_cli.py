@@ -19,10 +19,23 @@ def test_networks_build_and_render(tmp_path: Path) -> None:
 def test_bench_writes_json(tmp_path: Path) -> None:
     out = tmp_path / "bench.json"
     rc = main(
-        ["bench", "--maps", "rural_junctions", "--resets", "2", "--steps", "50", "--json", str(out)]
+        [
+            "bench",
+            "--maps",
+            "rural_junctions",
+            "--resets",
+            "2",
+            "--steps",
+            "50",
+            "--tasks",
+            "LaneKeeping-v0",
+            "--json",
+            str(out),
+        ]
     )
     assert rc == 0
     rows = json.loads(out.read_text())
+    rows = rows["sim"]
     assert rows[0]["network"] == "rural_junctions"
     assert rows[0]["reset_ms"] > 0 and rows[0]["vehicles"] == 16
 

@@ -291,13 +291,45 @@ class SumoRoadMap(RoadMap):
             return self.exact_curvature(lane, s, span)
         profile = self._curvature.get(lane)
         if profile is None:
-            length = self.lanes[lane].length
-            n = max(2, math.ceil(length / CURVATURE_STEP) + 1)
-            grid = np.linspace(0.0, length, n)
-            values = np.array([self.exact_curvature(lane, float(g), span) for g in grid])
-            profile = self._curvature[lane] = (grid, values)
+            profile = self._curvature[lane] = self._curvature_profile(lane, span)
         grid, values = profile
         return float(np.interp(s, grid, values))
+
+    def _curvature_profile(self, lane_id: str, span: float) -> tuple[FloatArray, FloatArray]:
+        """Curvature sampled along a lane, from one polyline extended ``span`` metres onto the
+        lane-following predecessors and successors (vectorised)."""
+        lane = self.lanes[lane_id]
+        parts = [lane.shape[:, :2]]
+        before, after = 0.0, 0.0
+        prev = lane.prev_straight
+        while prev is not None and before < span and prev != lane_id:
+            p = self.lanes[prev]
+            parts.insert(0, p.shape[:, :2])
+            before += p.length
+            prev = p.prev_straight
+        nxt = lane.next_straight
+        while nxt is not None and after < span and nxt != lane_id:
+            n = self.lanes[nxt]
+            parts.append(n.shape[:, :2])
+            after += n.length
+            nxt = n.next_straight
+        poly = np.concatenate(parts)
+        cum = _cumulative(poly) - before
+        keep = np.concatenate([[True], np.diff(cum) > 1e-9])
+        poly, cum = poly[keep], cum[keep]
+        n_samples = max(2, math.ceil(lane.length / CURVATURE_STEP) + 1)
+        grid = np.linspace(0.0, lane.length, n_samples)
+
+        def at(s: FloatArray) -> FloatArray:
+            s = np.clip(s, cum[0], cum[-1])
+            return np.stack([np.interp(s, cum, poly[:, 0]), np.interp(s, cum, poly[:, 1])], 1)
+
+        a, b, c = at(grid - span), at(grid), at(grid + span)
+        ab, ac, bc = b - a, c - a, c - b
+        cross = ab[:, 0] * ac[:, 1] - ab[:, 1] * ac[:, 0]
+        denom = np.linalg.norm(ab, axis=1) * np.linalg.norm(bc, axis=1) * np.linalg.norm(ac, axis=1)
+        values = np.where(denom > 1e-9, 2.0 * cross / np.maximum(denom, 1e-12), 0.0)
+        return grid, values
 
     def exact_curvature(self, lane: str, s: float, span: float = 20.0) -> float:
         """The curvature [1/m] of the circle through the centre points at ``s`` and ``span``

@@ -50,6 +50,8 @@ class FrontVehicle:
 
     def after_step(self) -> None:
         """Per-step update: appear, change speed, leave."""
+        if not self.present and self.config.appear_rate <= 0.0:
+            return  # nothing can happen
         now = self.api.simulation.getTime()
         if self.ego not in self.api.vehicle.getIDList():
             self.remove()  # no ego, no front vehicle

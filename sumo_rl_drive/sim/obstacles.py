@@ -57,6 +57,8 @@ class Obstacles:
         return [self.active[k] for k in sorted(self.active)]
 
     def after_step(self) -> None:
+        if not self.active and self.config.rate <= 0.0:
+            return  # nothing to place or remove
         veh = self.api.vehicle
         if self.ego not in veh.getIDList():
             return
