@@ -11,6 +11,7 @@ import statistics
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
@@ -228,7 +229,7 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
     import sumo_rl_drive  # noqa: F401  (registers the envs)
     from sumo_rl_drive.envs import NAMESPACE
 
-    env = gym.make(f"{NAMESPACE}/{task}").unwrapped
+    env: Any = gym.make(f"{NAMESPACE}/{task}").unwrapped
     try:
         env.action_space.seed(seed)
         reset_times = []

@@ -155,6 +155,25 @@ def _cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_record(args: argparse.Namespace) -> int:
+    from sumo_rl_drive import record
+
+    model = None
+    if args.model:
+        from stable_baselines3 import SAC
+
+        if not Path(args.model).is_file():
+            raise FileNotFoundError(f"model checkpoint not found: {args.model}")
+        model = SAC.load(args.model, device="cpu")
+    out = Path(args.out)
+    if out.suffix == ".mp4":
+        console.print(f"wrote {record.video(args.task, out, args.seed, args.steps, model)}")
+    else:
+        for p in record.snapshot(args.task, out, args.seed, args.steps, model):
+            console.print(f"wrote {p}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from sumo_rl_drive.sim import BUNDLED_MAPS
 
@@ -198,6 +217,14 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--out", default="runs", help="output folder")
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.set_defaults(func=_cmd_train)
+
+    rec = sub.add_parser("record", help="pictures (a folder) or a video (.mp4) of an episode")
+    rec.add_argument("--task", default="LaneKeepingPixels-v0")
+    rec.add_argument("--out", default="docs/render", help="folder for PNGs, or a .mp4 path")
+    rec.add_argument("--seed", type=int, default=0)
+    rec.add_argument("--steps", type=int, default=300)
+    rec.add_argument("--model", help="an SAC checkpoint (default: the baseline controller)")
+    rec.set_defaults(func=_cmd_record)
 
     demo = sub.add_parser("demo", help="run background traffic on the maps")
     demo.add_argument("--maps", nargs="*", default=maps)

@@ -94,7 +94,7 @@ class ActionSpec:
             raise InvalidActionError(f"action {action!r}{ctx} is not numeric") from None
         if arr.shape != (len(self.channels),):
             raise InvalidActionError(
-                f"action {action!r}{ctx} has shape {np.shape(action)}, expected "
+                f"action {action!r}{ctx} has shape {np.asarray(action).shape}, expected "
                 f"({len(self.channels)},) = {self.channels}"
             )
         out = []

@@ -7,6 +7,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from sumo_rl_drive.render.view import DEFAULT_VIEW, ViewConfig
 from sumo_rl_drive.sim.config import FrontVehicleConfig, ObstacleConfig, TrafficConfig
 
 
@@ -75,6 +76,7 @@ class TaskConfig(_Frozen):
     front_vehicle: FrontVehicleConfig = Field(default_factory=FrontVehicleConfig)
     obstacles: ObstacleConfig = Field(default_factory=ObstacleConfig)
     neighbour_radius: float = Field(default=60.0, gt=0.0, description="neighbours within [m]")
+    view: ViewConfig = Field(default=DEFAULT_VIEW, description="top-down observation view")
 
     @model_validator(mode="after")
     def _ok(self) -> TaskConfig:

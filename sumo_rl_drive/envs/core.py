@@ -60,7 +60,7 @@ class DrivingEnv(gym.Env[Any, Any]):
         network: a SUMO network replacing the task's map.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
 
     def __init__(
         self,
@@ -180,7 +180,7 @@ class DrivingEnv(gym.Env[Any, Any]):
         if self._renderer is None:
             from sumo_rl_drive.envs.rendering import SceneRenderer
 
-            self._renderer = SceneRenderer(self.road, self.config)
+            self._renderer = SceneRenderer(self.road, self.config.view)
         return self._renderer
 
     def _make_state(

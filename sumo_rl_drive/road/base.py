@@ -111,13 +111,25 @@ class RoadMap(ABC):
 
     @abstractmethod
     def locate(
-        self, x: float, y: float, yaw: float | None = None, z: float | None = None
+        self,
+        x: float,
+        y: float,
+        yaw: float | None = None,
+        z: float | None = None,
+        prefer: str | None = None,
     ) -> LanePose | None:
         """The lane a pose is on (right level at an overpass, right direction of travel).
 
         ``yaw`` [rad] picks the lane whose direction is within 90 deg of it; ``z`` [m] drops
-        lanes on another level. None when no lane is within reach.
+        lanes on another level; ``prefer`` (e.g. the previous step's lane) wins, with the lanes
+        it leads to, over lanes about as near (overlapping junction lanes). None when no lane
+        is within reach.
         """
+
+    @abstractmethod
+    def point_at(self, lane_id: str, s: float) -> tuple[float, float, float]:
+        """The centre-line point (x, y, z) [m] ``s`` metres along ``lane_id``, continuing onto
+        the lane-following successor or predecessor beyond its ends."""
 
     @abstractmethod
     def curvature(self, lane: str, s: float, span: float = 20.0) -> float:

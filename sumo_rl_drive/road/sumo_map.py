@@ -12,6 +12,7 @@ import math
 import os
 from functools import lru_cache
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -116,8 +117,7 @@ class SumoRoadMap(RoadMap):
             if isinstance(nxt, str) and nxt in raw and nxt not in prev_straight:
                 prev_straight[nxt] = lid
         for lid, r in raw.items():
-            shape = r["shape"]
-            assert isinstance(shape, np.ndarray)
+            shape = cast(FloatArray, r["shape"])
             nxt = r["next"]
             lanes[lid] = Lane(
                 id=lid,

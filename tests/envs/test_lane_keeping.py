@@ -34,9 +34,9 @@ def test_spaces_and_info() -> None:
     assert env.observation_space.shape == (6,)
     assert env.action_space.shape == (1,)
     assert obs in env.observation_space
-    assert INFO_KEYS <= set(info)
+    assert set(info) >= INFO_KEYS
     for _ in range(50):
-        obs, reward, term, trunc, info = env.step(env.action_space.sample())
+        obs, reward, term, _, info = env.step(env.action_space.sample())
         assert obs in env.observation_space
         assert 0.0 <= reward <= 1.0
         if term:
@@ -67,12 +67,13 @@ def test_same_seed_same_trajectory() -> None:
 def test_large_offset_terminates_with_zero_reward() -> None:
     env = gym.make("sumo_rl_drive/LaneKeeping-v0")
     env.reset(seed=1)
-    for i in range(500):
+    steps = 0
+    for steps in range(1, 501):
         _, reward, term, trunc, info = env.step(np.array([0.4], dtype=np.float32))
         if term:
             break
     env.close()
-    assert term and not trunc and i > 5
+    assert term and not trunc and steps > 5
     assert abs(info["offset"]) > 1.62 or info["collision"] != "none"
     assert reward == 0.0
 
@@ -134,3 +135,36 @@ def test_stanley_baseline_solves_the_task() -> None:
     env.close()
     print("Stanley reward per step:", np.round(per_step, 3))
     assert min(per_step) >= 0.8
+
+
+@pytest.mark.parametrize("action_type", ["continuous", "discrete"])
+def test_pixels_checks(action_type: str) -> None:
+    env = gym.make(
+        "sumo_rl_drive/LaneKeepingPixels-v0", action_type=action_type, render_mode="rgb_array"
+    )
+    try:
+        gym_check_env(env.unwrapped, skip_render_check=True)
+        sb3_check_env(env.unwrapped, warn=True)
+        obs, _ = env.reset(seed=0)
+        assert obs["image"].shape == (1, 84, 84) and obs["image"].dtype == np.uint8
+        assert obs["vector"].shape == (3,)
+        frame = env.render()
+        assert frame.shape == (480, 480, 3) and frame.dtype == np.uint8
+    finally:
+        env.close()
+
+
+def test_pixels_show_the_road_and_the_ego() -> None:
+    from sumo_rl_drive.render import GRAY
+
+    env = gym.make("sumo_rl_drive/LaneKeepingPixels-v0").unwrapped
+    obs, _ = env.reset(seed=0)
+    img = obs["image"][0]
+    assert (img == GRAY.ego).sum() > 10  # the ego is drawn
+    assert (img == GRAY.road).mean() > 0.3  # mostly road ahead
+    assert (img == GRAY.marking).sum() > 20  # lane markings
+    # the view turns with the car: after steering for a while the picture differs
+    for _ in range(40):
+        obs, *_ = env.step(np.array([0.3], dtype=np.float32))
+    assert not np.array_equal(obs["image"][0], img)
+    env.close()

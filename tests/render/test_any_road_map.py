@@ -51,9 +51,21 @@ class CrossingMap(RoadMap):
         return (-60.0, -70.0, 60.0, 70.0)
 
     def locate(
-        self, x: float, y: float, yaw: float | None = None, z: float | None = None
+        self,
+        x: float,
+        y: float,
+        yaw: float | None = None,
+        z: float | None = None,
+        prefer: str | None = None,
     ) -> LanePose | None:
         return None
+
+    def point_at(self, lane_id: str, s: float) -> tuple[float, float, float]:
+        shape = self.lanes[lane_id].shape
+        cum = np.concatenate(
+            [[0.0], np.cumsum(np.linalg.norm(np.diff(shape[:, :2], axis=0), axis=1))]
+        )
+        return tuple(float(np.interp(s, cum, shape[:, k])) for k in range(3))  # type: ignore[return-value]
 
     def curvature(self, lane: str, s: float, span: float = 20.0) -> float:
         return 0.0

@@ -57,7 +57,9 @@ def _nearest_box(s: SumoSession, ego: EgoVehicle) -> Box2D:
 
 
 @pytest.mark.parametrize("gap, hit", [(-0.2, True), (0.3, False)])
-def test_rear_end(scene: tuple[SumoSession, EgoVehicle, SumoRoadMap], gap: float, hit: bool) -> None:
+def test_rear_end(
+    scene: tuple[SumoSession, EgoVehicle, SumoRoadMap], gap: float, hit: bool
+) -> None:
     s, ego, road = scene
     box = ego.footprint()
     front = box.x + box.length / 2
