@@ -97,6 +97,18 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             f"{d['traffic_vs_empty']:.1f}",
         )
     console.print(table)
+    if args.render:
+        from sumo_rl_drive.render.bench import measure_render_cost
+
+        cost = measure_render_cost()
+        rt = Table(title="renderer alone (highway_eight, 10 vehicles)")
+        for col in ("observation 84x84 [µs]", "RGB frame 480x480 [ms]", "warpAffine alone [µs]"):
+            rt.add_column(col, justify="right")
+        rt.add_row(
+            f"{cost.observation_us:.0f}", f"{cost.frame_us / 1000:.2f}", f"{cost.warp_only_us:.0f}"
+        )
+        console.print(rt)
+        results["render"] = cost.as_dict()
     results["sim"] = [r.as_dict() for r in rows]
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=2))
@@ -207,6 +219,9 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--json", help="also write the results to this JSON file")
     bench.add_argument(
         "--reset-options", action="store_true", help="also compare the reset mechanisms"
+    )
+    bench.add_argument(
+        "--no-render", dest="render", action="store_false", help="skip the renderer timing"
     )
     bench.set_defaults(func=_cmd_bench)
 
