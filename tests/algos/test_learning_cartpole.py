@@ -8,6 +8,8 @@ at least 450. Run with ``pytest -m slow tests/algos/test_learning_cartpole.py -s
 
 from __future__ import annotations
 
+import time
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -34,22 +36,34 @@ RL_ZOO3_CARTPOLE_DQN: dict[str, Any] = dict(
 TOTAL_STEPS = 50_000
 
 
-def train_and_evaluate(algo: Any, seed: int) -> list[float]:
+def train_and_evaluate(algo: Any, seed: int, log_path: Path) -> list[float]:
     """Train for ``TOTAL_STEPS`` and return the mean evaluation return at each evaluation."""
     eval_env = Monitor(gym.make("CartPole-v1"))
+    # EvalCallback keeps its evaluation history only when it has a log_path.
     callback = EvalCallback(
-        eval_env, n_eval_episodes=10, eval_freq=5_000, deterministic=True, verbose=0
+        eval_env,
+        n_eval_episodes=10,
+        eval_freq=5_000,
+        log_path=str(log_path),
+        deterministic=True,
+        verbose=0,
     )
     model = algo("MlpPolicy", "CartPole-v1", seed=seed, device="cpu", **RL_ZOO3_CARTPOLE_DQN)
+    start = time.perf_counter()
     model.learn(TOTAL_STEPS, callback=callback)
+    elapsed = time.perf_counter() - start
     means = [float(np.mean(r)) for r in callback.evaluations_results]
-    print(f"{algo.__name__} seed={seed} eval means every 5k steps: {means}")
+    print(
+        f"{algo.__name__} seed={seed} wall={elapsed:.0f}s "
+        f"eval means every 5k steps: {[round(m, 1) for m in means]}"
+    )
     return means
 
 
 @pytest.mark.slow
 @pytest.mark.timeout(3600)
 @pytest.mark.parametrize("algo", [DoubleDQN, IQN], ids=["DoubleDQN", "IQN"])
-def test_solves_cartpole_within_50k_steps(algo: Any) -> None:
-    means = train_and_evaluate(algo, seed=0)
+def test_solves_cartpole_within_50k_steps(algo: Any, tmp_path: Path) -> None:
+    means = train_and_evaluate(algo, seed=0, log_path=tmp_path)
+    assert len(means) == TOTAL_STEPS // 5_000
     assert max(means) >= 450, f"best mean evaluation return {max(means):.1f} < 450"
