@@ -1,0 +1,7 @@
+"""Gymnasium wrappers for the driving tasks (they work on any env with suitable spaces)."""
+
+from __future__ import annotations
+
+from sumo_rl_drive.wrappers.frame_stack import FrameStack
+
+__all__ = ["FrameStack"]
