@@ -2,26 +2,60 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import gymnasium as gym
 
 NAMESPACE = "sumo_rl_drive"
 
-# id -> (entry point, max_episode_steps); the env itself truncates at its time limit too.
+# task id -> the env class (module:Class); one scenario file per task in scenarios/.
 ENVS: dict[str, str] = {
+    "CruiseControl-v0": "sumo_rl_drive.envs.cruise_control:CruiseControlEnv",
+    "AdaptiveCruiseControl-v0": "sumo_rl_drive.envs.cruise_control:AdaptiveCruiseControlEnv",
     "LaneKeeping-v0": "sumo_rl_drive.envs.lane_keeping:LaneKeepingEnv",
     "LaneKeepingPixels-v0": "sumo_rl_drive.envs.lane_keeping:LaneKeepingPixelsEnv",
+    "CombinedControl-v0": "sumo_rl_drive.envs.combined_control:CombinedControlEnv",
+    "CombinedControlPixels-v0": "sumo_rl_drive.envs.combined_control:CombinedControlPixelsEnv",
+    "AdaptiveCombinedControl-v0": (
+        "sumo_rl_drive.envs.combined_control:AdaptiveCombinedControlEnv"
+    ),
+    "AdaptiveCombinedControlPixels-v0": (
+        "sumo_rl_drive.envs.combined_control:AdaptiveCombinedControlPixelsEnv"
+    ),
+    "ObstacleAvoidance-v0": "sumo_rl_drive.envs.obstacle_avoidance:ObstacleAvoidanceEnv",
+    "Navigation-v0": "sumo_rl_drive.envs.navigation_env:NavigationEnv",
+    "AdaptiveNavigation-v0": "sumo_rl_drive.envs.navigation_env:AdaptiveNavigationEnv",
 }
+
+
+def make_task(task: str, **kwargs: Any) -> gym.Env[Any, Any]:
+    """Build a task's env; tasks whose scenario stacks frames come wrapped in FrameStack."""
+    import importlib
+
+    module, cls_name = ENVS[task].split(":")
+    env: gym.Env[Any, Any] = getattr(importlib.import_module(module), cls_name)(**kwargs)
+    stack = env.unwrapped.config.frame_stack  # type: ignore[attr-defined]
+    if stack > 1:
+        from sumo_rl_drive.wrappers import FrameStack
+
+        env = FrameStack(env, stack)
+    return env
 
 
 def register_envs() -> list[str]:
     """Register every task with Gymnasium (idempotent); returns the full ids."""
     ids = []
-    for name, entry in ENVS.items():
+    for name in ENVS:
         env_id = f"{NAMESPACE}/{name}"
         if env_id not in gym.registry:
-            gym.register(id=env_id, entry_point=entry, disable_env_checker=False)
+            gym.register(
+                id=env_id,
+                entry_point="sumo_rl_drive.envs:make_task",
+                kwargs={"task": name},
+                disable_env_checker=False,
+            )
         ids.append(env_id)
     return ids
 
 
-__all__ = ["ENVS", "NAMESPACE", "register_envs"]
+__all__ = ["ENVS", "NAMESPACE", "make_task", "register_envs"]

@@ -21,12 +21,25 @@ def _check_range(name: str, lo: float, hi: float) -> None:
 
 
 class SpawnConfig(_Frozen):
-    """Spawn points: ``count`` points evenly spread along the road from ``lane``."""
+    """Where episodes start.
 
-    lane: str = Field(description="lane id where the road to spread the points along starts")
+    ``mode``:
+      * ``road`` — ``count`` points evenly spread along the lane-following road from ``lane``
+        (over one lap where the road returns to it);
+      * ``road_start`` — the start of ``lane`` (one end of a long road);
+      * ``anywhere`` — the start of every normal lane at least ``min_length`` long, drawn
+        uniformly (``lane`` and ``count`` unused).
+
+    Without ``lane`` (or when it is not in the network, e.g. with ``network=``) a lane is
+    derived from the network: the one with the longest lane-following road.
+    """
+
+    mode: Literal["road", "road_start", "anywhere"] = Field(default="road")
+    lane: str | None = Field(default=None, description="lane id where the road starts")
     count: int = Field(default=6, ge=1, le=100, description="number of spawn points")
-    spacing: float | None = Field(
-        default=None, gt=0.0, description="distance between points [m] (default: lap / count)"
+    offset: float = Field(default=5.0, ge=0.0, description="distance from the lane start [m]")
+    min_length: float = Field(
+        default=0.0, ge=0.0, description="the road from a spawn point must be this long [m]"
     )
     speed: float = Field(default=0.0, ge=0.0, le=200.0, description="initial speed [km/h]")
 
@@ -53,6 +66,51 @@ class ThrottleSchedule(_Frozen):
         return self
 
 
+class TargetSpeedSchedule(_Frozen):
+    """A target velocity drawn anew at random intervals."""
+
+    range: tuple[float, float] = Field(default=(30.0, 110.0), description="targets [km/h]")
+    interval: tuple[int, int] = Field(default=(100, 300), description="steps between changes")
+    stop_before_road_end: float | None = Field(
+        default=None,
+        gt=0.0,
+        description="target 0 within this distance of the end of the spawn road [m] (None: never)",
+    )
+
+    @model_validator(mode="after")
+    def _ok(self) -> TargetSpeedSchedule:
+        _check_range("range", *self.range)
+        _check_range("interval", *self.interval)
+        if self.range[0] < 0.0 or self.range[1] > 130.0:
+            raise ValueError(f"range must lie in [0, 130] km/h, got {self.range}")
+        if self.interval[0] < 1:
+            raise ValueError("interval must be at least 1 step")
+        return self
+
+
+class NavigationConfig(_Frozen):
+    """Routes to random targets, with instructions near junctions."""
+
+    min_route_length: float = Field(default=300.0, gt=0.0, description="shortest route [m]")
+    max_route_length: float = Field(default=1500.0, gt=0.0, description="longest route [m]")
+    approach_distance: float = Field(
+        default=50.0, gt=0.0, description="instructions within this distance of a junction [m]"
+    )
+    cruise_speed: float = Field(default=50.0, gt=0.0, le=130.0, description="target [km/h]")
+    stop_distance: float = Field(
+        default=25.0, ge=0.0, description="target velocity 0 within this distance of the end [m]"
+    )
+    target_radius: float = Field(
+        default=5.0, gt=0.0, description="success: stopped within this distance of the target [m]"
+    )
+    stopped_speed: float = Field(default=0.5, gt=0.0, description="'stopped' below [km/h]")
+
+    @model_validator(mode="after")
+    def _ok(self) -> NavigationConfig:
+        _check_range("route length", self.min_route_length, self.max_route_length)
+        return self
+
+
 class TaskConfig(_Frozen):
     """One task: map, episode setup, limits, what the agent controls and sees."""
 
@@ -72,6 +130,11 @@ class TaskConfig(_Frozen):
     throttle: ThrottleSchedule | None = Field(
         default=None, description="uncontrolled throttle (None: the agent's or fixed 0)"
     )
+    target_speed: TargetSpeedSchedule | None = Field(
+        default=None, description="random target velocity (cruise and combined tasks)"
+    )
+    navigation: NavigationConfig | None = Field(default=None, description="navigation tasks")
+    frame_stack: int = Field(default=1, ge=1, le=16, description="observations stacked")
     traffic: TrafficConfig = Field(default_factory=lambda: TrafficConfig(density=0.0))
     front_vehicle: FrontVehicleConfig = Field(default_factory=FrontVehicleConfig)
     obstacles: ObstacleConfig = Field(default_factory=ObstacleConfig)
@@ -82,6 +145,8 @@ class TaskConfig(_Frozen):
     def _ok(self) -> TaskConfig:
         if self.throttle is not None and "throttle" in self.controls:
             raise ValueError("a throttle schedule only applies when the agent does not control it")
+        if self.target_speed is not None and self.navigation is not None:
+            raise ValueError("navigation sets its own target velocity; drop target_speed")
         if math.isnan(self.max_offset):
             raise ValueError("max_offset must be a number (inf for none)")
         return self

@@ -16,9 +16,11 @@ import numpy as np
 
 from sumo_rl_drive.envs.actions import ActionSpec, make_action
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.navigation import NavigationStatus, Navigator
 from sumo_rl_drive.envs.observations import VECTORS, PixelObservation, VectorObservation
 from sumo_rl_drive.envs.rewards import REWARDS
-from sumo_rl_drive.envs.spawn import spawn_points
+from sumo_rl_drive.envs.schedules import TargetSpeedScheduler, ThrottleScheduler
+from sumo_rl_drive.envs.spawn import resolve_spawns, straight_length
 from sumo_rl_drive.envs.state import NO_FRONT_DISTANCE, Controls, DrivingState, Scene
 from sumo_rl_drive.road.base import LaneChange
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
@@ -30,24 +32,6 @@ from sumo_rl_drive.vehicle.collision import CollisionKind, check_collision, neig
 from sumo_rl_drive.vehicle.ego import EgoVehicle
 
 EGO = "ego"
-
-
-class ThrottleScheduler:
-    """Plays a :class:`ThrottleSchedule`: random throttle values held for random durations."""
-
-    def __init__(self, schedule: Any, rng: np.random.Generator) -> None:
-        self.schedule = schedule
-        self.rng = rng
-        self.value = 0.0
-        self._left = 0
-
-    def __call__(self, speed_kmh: float) -> float:
-        if self._left <= 0:
-            self.value = float(self.rng.uniform(*self.schedule.range))
-            lo, hi = self.schedule.interval
-            self._left = int(self.rng.integers(lo, hi + 1))
-        self._left -= 1
-        return 0.0 if speed_kmh > self.schedule.speed_limit else self.value
 
 
 class DrivingEnv(gym.Env[Any, Any]):
@@ -93,18 +77,24 @@ class DrivingEnv(gym.Env[Any, Any]):
         self.reward_fn = REWARDS[config.reward]
         self.observation_space = self.observation_builder.space()
         self.action_space = self.action_spec.space()
-        self.spawns = spawn_points(self.road, config.spawn.lane, config.spawn.count)
+        self.spawns = resolve_spawns(self.road, config.spawn, f"network {self.net_path.name}")
         self.ego = EgoVehicle(EGO, self.road)
         self.session: SumoSession | None = None
         self.state: DrivingState | None = None
+        self.navigator: Navigator | None = None
         self._steps = 0
         self._controls = Controls()
         self._throttle: ThrottleScheduler | None = None
+        self._target: TargetSpeedScheduler | None = None
+        self._road_end: tuple[float, float, float, float, float] = (0.0, 0.0, 1.0, 0.0, math.inf)
+        self._nav: NavigationStatus | None = None
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[Any, dict[str, Any]]:
+        """Start an episode. ``seed`` seeds everything (SUMO and every random choice);
+        ``options={"spawn": i}`` picks spawn point i instead of a random one."""
         super().reset(seed=seed)
         episode_seed = int(self.np_random.integers(2**31 - 1))
         seeds = EpisodeSeeds(episode_seed)
@@ -120,22 +110,45 @@ class DrivingEnv(gym.Env[Any, Any]):
             index = int(options["spawn"])
         lane, s = self.spawns[index]
         self.ego.place(lane, s, self.config.spawn.speed / 3.6)
+        self._remember_road_end(lane, s)
         front_lane, front_s = self.ego.front_position()
         p = self.ego.params
         engine.add_ego(EGO, front_lane, front_s, self.config.spawn.speed / 3.6, p.length, p.width)
         engine.start_controllers()
         engine.populate_traffic()
+        cfg = self.config
         self._throttle = (
-            ThrottleScheduler(self.config.throttle, seeds.rng("env.throttle"))
-            if self.config.throttle is not None
+            ThrottleScheduler(cfg.throttle, seeds.rng("env.throttle")) if cfg.throttle else None
+        )
+        self._target = (
+            TargetSpeedScheduler(cfg.target_speed, seeds.rng("env.target"))
+            if cfg.target_speed
             else None
         )
+        if cfg.navigation is not None:
+            if self.navigator is None:
+                self.navigator = Navigator(cfg.navigation, engine.get_topology(), self.road)
+            self.navigator.new_route(engine, self.road.lane(lane).road, seeds.rng("env.route"))
         self._steps = 0
         self._controls = Controls()
         self._prev_lane = self.ego.last_lane
         step = engine.step_egos([self.ego.sumo_move()], self.config.neighbour_radius)
         self.state = self._make_state(step.egos[EGO], self._controls, self._controls, reset=True)
         return self.observation_builder.observe(self.state), self._info(self.state)
+
+    def _remember_road_end(self, lane: str, s: float) -> None:
+        """Where the straight road from the spawn point ends (for "target 0 near the end")."""
+        x, y, _ = self.road.point_at(lane, s)
+        x2, y2, _ = self.road.point_at(lane, s + 1.0)
+        yaw = math.atan2(y2 - y, x2 - x)
+        left = straight_length(self.road, lane) - s
+        self._road_end = (x, y, math.cos(yaw), math.sin(yaw), left)
+
+    def road_left(self) -> float:
+        """Distance from the ego to the end of the straight road it started on [m]."""
+        x0, y0, c, s_, left = self._road_end
+        box = self.ego.footprint()
+        return left - ((box.x - x0) * c + (box.y - y0) * s_)
 
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         if self.state is None:
@@ -156,7 +169,7 @@ class DrivingEnv(gym.Env[Any, Any]):
         self.state = self._make_state(step.egos[EGO], controls, prev)
         obs = self.observation_builder.observe(self.state)
         reward = float(self.reward_fn(self.state))
-        terminated = self.state.terminal
+        terminated = self.state.terminal or self.state.success
         truncated = self._steps >= self.config.time_limit and not terminated
         return obs, reward, terminated, truncated, self._info(self.state)
 
@@ -192,10 +205,6 @@ class DrivingEnv(gym.Env[Any, Any]):
         box = ego.footprint()
         n = report.neighbours
         centres, yaws = neighbour_boxes(n)
-        scene = Scene(
-            box, ego.z, centres, yaws, n.length, n.width,
-            np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool),
-        )  # fmt: skip
         collision = check_collision(box, n, self.road, ego.z, report.sumo_collisions, pose)
         if pose is not None:
             offset, heading, width, lane = pose.offset, pose.heading_error, pose.width, pose.lane
@@ -208,11 +217,34 @@ class DrivingEnv(gym.Env[Any, Any]):
         self._prev_lane = ego.last_lane
         off_road = pose is None or collision.kind is CollisionKind.OFF_ROAD
         terminal = abs(offset) > self.config.max_offset or collision.happened or off_road
+        speed_kmh = max(vehicle.speed, 0.0) * 3.6
         front_distance = NO_FRONT_DISTANCE
-        front_speed = 0.0
+        front_speed = speed_kmh  # no vehicle ahead: relative velocity 0
         if report.leader is not None and report.leader[1] < NO_FRONT_DISTANCE:
             front_distance = max(report.leader[1], 0.0)
             front_speed = report.leader_speed * 3.6
+        target_speed = math.nan
+        if self._target is not None:
+            target_speed = self._target(self.road_left())
+        instruction, to_target, success, target = 0, math.nan, False, None
+        if self.navigator is not None:
+            assert self.session is not None
+            s_on_lane = pose.s if pose is not None else 0.0
+            nav = self.navigator.status(
+                self.session.engine, lane, s_on_lane, box.x, box.y, speed_kmh
+            )
+            instruction, to_target, success = (
+                int(nav.instruction),
+                nav.distance_to_target,
+                nav.success,
+            )
+            target_speed = nav.target_speed
+            target = self.navigator.target_xy
+            success = success and not terminal
+        scene = Scene(
+            box, ego.z, centres, yaws, n.length, n.width,
+            np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool), target,
+        )  # fmt: skip
         return DrivingState(
             vehicle=vehicle,
             controls=controls,
@@ -225,12 +257,12 @@ class DrivingEnv(gym.Env[Any, Any]):
             lane_change=lane_change,
             collision=collision,
             off_road=off_road,
-            target_speed=math.nan,
+            target_speed=target_speed,
             front_distance=front_distance,
             front_speed=front_speed,
-            instruction=0,
-            distance_to_target=math.nan,
-            success=False,
+            instruction=instruction,
+            distance_to_target=to_target,
+            success=success,
             step=self._steps,
             max_offset=self.config.max_offset,
             terminal=terminal,

@@ -62,6 +62,15 @@ VECTORS: dict[str, tuple[str, ...]] = {
         "offset", "heading_error", "curvature", "steer", "velocity", "lateral_acceleration",
     ),
     "lane_keeping_pixels": ("steer", "velocity", "lateral_acceleration"),
+    # LK ⊕ CC and LK ⊕ CCA, the velocity given once
+    "combined": (
+        "offset", "heading_error", "curvature", "steer", "velocity", "lateral_acceleration",
+        "throttle", "target_velocity",
+    ),
+    "adaptive_combined": (
+        "offset", "heading_error", "curvature", "steer", "velocity", "lateral_acceleration",
+        "throttle", "target_velocity", "front_distance", "relative_velocity",
+    ),
     "combined_pixels": ("throttle", "steer", "velocity", "target_velocity", "lateral_acceleration"),
     "navigation_pixels": (
         "instruction", "distance_to_target", "throttle", "steer", "velocity",

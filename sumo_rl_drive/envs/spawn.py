@@ -1,10 +1,19 @@
-"""Spawn points spread evenly along a road."""
+"""Spawn points: spread along a road, at a road's start, or anywhere; derived from any network
+when the scenario's lane is not in it."""
 
 from __future__ import annotations
 
+import math
+
+from sumo_rl_drive.envs.config import SpawnConfig
 from sumo_rl_drive.road.base import RoadMap
 
 MAX_ROAD = 20_000.0  # longest road walked to find a lap [m]
+STRAIGHT_TOLERANCE = math.radians(3.0)  # a road counts as straight within this heading [rad]
+
+
+class SpawnError(ValueError):
+    """The network cannot serve the task's spawn needs (the message says why and where)."""
 
 
 def road_loop_length(road: RoadMap, lane_id: str) -> float:
@@ -12,12 +21,39 @@ def road_loop_length(road: RoadMap, lane_id: str) -> float:
     or to the road's end where it does not return (at most MAX_ROAD)."""
     total = 0.0
     lane = road.lane(lane_id)
+    seen = {lane_id}
     while total < MAX_ROAD:
         total += lane.length
         nxt = lane.next_straight
-        if nxt is None or nxt == lane_id:
+        if nxt is None or nxt in seen:
             return total
+        seen.add(nxt)
         lane = road.lane(nxt)
+    return total
+
+
+def straight_length(road: RoadMap, lane_id: str) -> float:
+    """Length [m] of road ahead from the start of ``lane_id`` whose heading stays within 3 deg
+    of the heading at the start."""
+    lane = road.lane(lane_id)
+    p = lane.shape
+    start = math.atan2(p[1, 1] - p[0, 1], p[1, 0] - p[0, 0])
+    total = 0.0
+    seen = set()
+    while lane.id not in seen and total < MAX_ROAD:
+        seen.add(lane.id)
+        pts = lane.shape[:, :2]
+        for a, b in zip(pts[:-1], pts[1:], strict=True):
+            seg = math.hypot(b[0] - a[0], b[1] - a[1])
+            if seg < 1e-9:
+                continue
+            yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+            if abs((yaw - start + math.pi) % (2 * math.pi) - math.pi) > STRAIGHT_TOLERANCE:
+                return total
+            total += seg
+        if lane.next_straight is None:
+            return total
+        lane = road.lane(lane.next_straight)
     return total
 
 
@@ -31,16 +67,74 @@ def walk(road: RoadMap, lane_id: str, s: float) -> tuple[str, float]:
 
 
 def spawn_points(
-    road: RoadMap, lane_id: str, count: int, spacing: float | None = None
+    road: RoadMap, lane_id: str, count: int, offset: float = 5.0
 ) -> list[tuple[str, float]]:
-    """``count`` (lane, s) points along the road from ``lane_id``, evenly spaced over a lap
-    (or ``spacing`` [m] apart), each moved off junction lanes onto the next normal lane."""
+    """``count`` (lane, s) points evenly spaced over the road from ``lane_id`` (one lap where it
+    returns), each moved off junction lanes onto the next normal lane."""
     length = road_loop_length(road, lane_id)
-    step = spacing if spacing is not None else length / count
+    step = length / count
     points = []
     for i in range(count):
-        lane, s = walk(road, lane_id, 5.0 + i * step)
-        while road.lane(lane).internal and road.lane(lane).next_straight is not None:
-            lane, s = road.lane(lane).next_straight or lane, 5.0
+        lane, s = walk(road, lane_id, offset + i * step)
+        info = road.lane(lane)
+        while info.internal and info.next_straight is not None:
+            lane, s = info.next_straight, offset
+            info = road.lane(lane)
         points.append((lane, s))
     return points
+
+
+def _normal_lanes(road: RoadMap) -> list[str]:
+    return sorted(k for k, v in road.lanes.items() if not v.internal)
+
+
+def _rank(road: RoadMap, lane_id: str) -> tuple[int, str]:
+    # middle lanes first (index 1), then by id, for a deterministic choice among equals
+    return (abs(road.lane(lane_id).index - 1), lane_id)
+
+
+def derive_lane(road: RoadMap, config: SpawnConfig, where: str) -> str:
+    """A lane of ``road`` that serves ``config``: the longest lane-following road (``road``
+    mode) or the longest straight (``road_start``)."""
+    lanes = _normal_lanes(road)
+    if not lanes:
+        raise SpawnError(f"{where}: the network has no lanes to start on")
+    measure = straight_length if config.mode == "road_start" else road_loop_length
+    lengths = {k: measure(road, k) for k in lanes}
+    longest = max(round(v, 1) for v in lengths.values())
+    best = min((k for k in lanes if round(lengths[k], 1) == longest), key=lambda k: _rank(road, k))
+    if lengths[best] < config.min_length:
+        kind = "straight road" if config.mode == "road_start" else "road"
+        raise SpawnError(
+            f"{where}: no {kind} long enough for this task: the longest is "
+            f"{lengths[best]:.0f} m (from lane {best!r}), the task needs {config.min_length:.0f} m"
+        )
+    return best
+
+
+def resolve_spawns(road: RoadMap, config: SpawnConfig, where: str) -> list[tuple[str, float]]:
+    """The spawn points of ``config`` on ``road`` (``where`` names the network in errors)."""
+    if config.mode == "anywhere":
+        lanes = [
+            k
+            for k in _normal_lanes(road)
+            if road.lane(k).length >= max(config.min_length, config.offset + 10.0)
+        ]
+        if not lanes:
+            raise SpawnError(
+                f"{where}: no lane is at least {max(config.min_length, config.offset + 10):.0f} m"
+                " long to start on"
+            )
+        return [(k, config.offset) for k in lanes]
+    lane = config.lane
+    if lane is None or lane not in road.lanes:
+        lane = derive_lane(road, config, where)
+    if config.mode == "road_start":
+        length = straight_length(road, lane)
+        if length < config.min_length:
+            raise SpawnError(
+                f"{where}: the road from lane {lane!r} is straight for {length:.0f} m only, the "
+                f"task needs {config.min_length:.0f} m"
+            )
+        return [(lane, config.offset)]
+    return spawn_points(road, lane, config.count, config.offset)

@@ -1,0 +1,25 @@
+# Navigation (thesis NAV): drive to a random reachable target following instructions given
+# only when approaching a junction; stop within the target radius.
+name: Navigation-v0
+network: rural_junctions
+controls: throttle_steer
+observation: navigation_pixels
+pixels: true
+reward: combined_control
+spawn:
+  mode: anywhere          # the start of any lane, drawn uniformly
+  offset: 5.0
+  min_length: 40.0
+time_limit: 3000
+max_offset: 1.62
+navigation:
+  min_route_length: 300.0   # [m]
+  max_route_length: 1200.0  # [m]
+  approach_distance: 50.0   # instructions within this distance of a junction [m]
+  cruise_speed: 50.0        # [km/h]
+  stop_distance: 25.0       # target velocity 0 this close to the target [m]
+  target_radius: 5.0        # [m]
+view:                       # wider, further ahead: the junction ahead is visible
+  ahead: 50.0
+  behind: 10.0
+  side: 30.0

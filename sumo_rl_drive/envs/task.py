@@ -1,0 +1,41 @@
+"""TaskEnv: a DrivingEnv whose configuration comes from a scenario file."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, ClassVar
+
+from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.core import DrivingEnv
+from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
+
+
+class TaskEnv(DrivingEnv):
+    """A registered task: ``TASK`` names its bundled scenario file.
+
+    Args:
+        action_type: "continuous" (Box) or "discrete" (relative control).
+        render_mode: None or "rgb_array".
+        scenario: a scenario file replacing the task's own (``scenarios/<Id>.yaml``).
+        network: a SUMO network (.net.xml or .net.xml.gz) replacing the map; spawn points,
+            routes and targets are then derived from it.
+        config: a :class:`TaskConfig` instead of a scenario file.
+    """
+
+    TASK: ClassVar[str] = ""
+
+    def __init__(
+        self,
+        action_type: str = "continuous",
+        render_mode: str | None = None,
+        scenario: str | os.PathLike[str] | None = None,
+        network: str | Path | None = None,
+        config: TaskConfig | None = None,
+        **unexpected: Any,
+    ) -> None:
+        if unexpected:
+            raise TypeError(f"{self.TASK}: unexpected arguments {sorted(unexpected)}")
+        if config is None:
+            config = load_scenario(scenario if scenario is not None else scenario_path(self.TASK))
+        super().__init__(config, action_type, render_mode, network)
