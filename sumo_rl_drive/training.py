@@ -19,13 +19,15 @@ EVAL_SEEDS = (1000, 1001, 1002, 1003, 1004)
 
 @dataclass(frozen=True)
 class EvalResult:
-    """Evaluation over fixed-seed episodes."""
+    """Evaluation over fixed-seed episodes (a successful navigation episode ends terminated but
+    counts as a success, not as a termination)."""
 
     episodes: int
     mean_reward_per_step: float
     termination_rate: float
     mean_return: float
     mean_length: float
+    success_rate: float = 0.0
     returns: list[float] = field(default_factory=list)
     lengths: list[int] = field(default_factory=list)
 
@@ -41,25 +43,29 @@ def run_episodes(
     on_reset: Callable[[], None] | None = None,
 ) -> EvalResult:
     """Run one episode per seed with ``act(obs) -> action``."""
-    returns, lengths, terminated = [], [], 0
+    returns, lengths, terminated, succeeded = [], [], 0, 0
     for seed in seeds:
         obs, _ = env.reset(seed=int(seed))
         if on_reset is not None:
             on_reset()
         total, steps, term, trunc = 0.0, 0, False, False
+        info: dict[str, Any] = {}
         while not (term or trunc):
-            obs, r, term, trunc, _ = env.step(act(obs))
+            obs, r, term, trunc, info = env.step(act(obs))
             total += float(r)
             steps += 1
         returns.append(total)
         lengths.append(steps)
-        terminated += int(term)
+        success = bool(info.get("is_success", False))
+        succeeded += int(success)
+        terminated += int(term and not success)
     return EvalResult(
         episodes=len(seeds),
         mean_reward_per_step=float(np.sum(returns) / np.sum(lengths)),
         termination_rate=terminated / len(seeds),
         mean_return=float(np.mean(returns)),
         mean_length=float(np.mean(lengths)),
+        success_rate=succeeded / len(seeds),
         returns=returns,
         lengths=lengths,
     )

@@ -77,9 +77,28 @@ class PlainNet:
     edges: list[str] = field(default_factory=list)
     types: list[str] = field(default_factory=list)
 
-    def node(self, nid: str, x: float, y: float, z: float = 0.0, kind: str = "priority") -> None:
+    def node(
+        self,
+        nid: str,
+        x: float,
+        y: float,
+        z: float = 0.0,
+        kind: str = "priority",
+        shape_radius: float | None = None,
+    ) -> None:
+        extra = ""
+        if shape_radius is not None:
+            # a custom junction outline: a 16-gon around the node, so that the turns inside
+            # have a radius a real car can drive
+            pts = [
+                (x + shape_radius * math.cos(2 * math.pi * k / 16),
+                 y + shape_radius * math.sin(2 * math.pi * k / 16))
+                for k in range(16)
+            ]  # fmt: skip
+            extra = f' shape="{shape_attr(pts)}"'
+
         self.nodes.append(
-            f'    <node id="{nid}" x="{fmt(x)}" y="{fmt(y)}" z="{fmt(z)}" type="{kind}"/>'
+            f'    <node id="{nid}" x="{fmt(x)}" y="{fmt(y)}" z="{fmt(z)}" type="{kind}"{extra}/>'
         )
 
     def edge(
@@ -332,6 +351,10 @@ JITTER = {
     (0, 2): (-6.0, 0.0),
 }
 MAIN_ROW = 2  # the main street (two lanes per direction)
+# Radius of the junction outlines [m]: with netconvert's default outlines the right turns on these
+# narrow roads have kerb radii of 1.6-3 m, tighter than a real car can drive (turning circle
+# 11.5 m); 10 m outlines give turn radii of about 7-14 m.
+JUNCTION_RADIUS = 10.0
 REMOVED = {((1, 1), (2, 1))}  # an interior gap: two more T junctions
 UNMARKED = {  # outer rural lanes without lane markings
     ((0, 0), (1, 0)),
@@ -358,7 +381,7 @@ def rural_junctions() -> None:
         [
             '    <type id="rural" priority="2" numLanes="1" speed="13.89" width="3.00"'
             ' spreadType="right" sidewalkWidth="0"/>',
-            '    <type id="main" priority="4" numLanes="2" speed="13.89" width="3.25"'
+            '    <type id="main" priority="4" numLanes="2" speed="13.89" width="3.20"'
             ' spreadType="right" sidewalkWidth="0"/>',
         ]
     )
@@ -369,7 +392,7 @@ def rural_junctions() -> None:
 
     for i in range(len(GRID_X)):
         for j in range(len(GRID_Y)):
-            net.node(f"J{i}{j}", *pos(i, j))
+            net.node(f"J{i}{j}", *pos(i, j), shape_radius=JUNCTION_RADIUS)
 
     def add(a: tuple[int, int], b: tuple[int, int], etype: str) -> None:
         if (a, b) in REMOVED:

@@ -1,5 +1,6 @@
 """Classical reference controllers: they prove each task solvable and give every results table
-a reference row."""
+a reference row. They act on the continuous action space and read privileged state (the env's
+road map, ego and last DrivingState)."""
 
 from __future__ import annotations
 
@@ -8,35 +9,37 @@ from typing import Any, Protocol
 import numpy as np
 
 from sumo_rl_drive.baselines.steering import StanleyController
+from sumo_rl_drive.baselines.tasks import (
+    AdaptiveCombinedControlBaseline,
+    AdaptiveCruiseControlBaseline,
+    CombinedControlBaseline,
+    CruiseControlBaseline,
+    LaneKeepingBaseline,
+    NavigationBaseline,
+    ObstacleAvoidanceBaseline,
+)
 
 
 class Baseline(Protocol):
-    """A controller that acts in an env using privileged state (the env's road map, the ego)."""
+    """A controller that acts in an env using privileged state."""
 
     def reset(self, env: Any) -> None: ...
 
     def act(self, env: Any) -> np.ndarray: ...
 
 
-class LaneKeepingBaseline:
-    """Stanley steering for the lane-keeping tasks (the throttle is not the agent's)."""
-
-    def __init__(self) -> None:
-        self.controller: StanleyController | None = None
-
-    def reset(self, env: Any) -> None:
-        env = env.unwrapped
-        self.controller = StanleyController(env.road, env.ego.params)
-
-    def act(self, env: Any) -> np.ndarray:
-        env = env.unwrapped
-        assert self.controller is not None, "call reset(env) first"
-        return np.array([self.controller.steer(env.ego.dynamics.state, env.ego.z)], np.float32)
-
-
 BASELINES: dict[str, type[Any]] = {
+    "CruiseControl-v0": CruiseControlBaseline,
+    "AdaptiveCruiseControl-v0": AdaptiveCruiseControlBaseline,
     "LaneKeeping-v0": LaneKeepingBaseline,
     "LaneKeepingPixels-v0": LaneKeepingBaseline,
+    "CombinedControl-v0": CombinedControlBaseline,
+    "CombinedControlPixels-v0": CombinedControlBaseline,
+    "AdaptiveCombinedControl-v0": AdaptiveCombinedControlBaseline,
+    "AdaptiveCombinedControlPixels-v0": AdaptiveCombinedControlBaseline,
+    "ObstacleAvoidance-v0": ObstacleAvoidanceBaseline,
+    "Navigation-v0": NavigationBaseline,
+    "AdaptiveNavigation-v0": NavigationBaseline,
 }
 
 
@@ -49,4 +52,4 @@ def make_baseline(task: str) -> Baseline:
     return baseline
 
 
-__all__ = ["BASELINES", "Baseline", "LaneKeepingBaseline", "StanleyController", "make_baseline"]
+__all__ = ["BASELINES", "Baseline", "StanleyController", "make_baseline"]

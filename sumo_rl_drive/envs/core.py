@@ -32,6 +32,7 @@ from sumo_rl_drive.vehicle.collision import CollisionKind, check_collision, neig
 from sumo_rl_drive.vehicle.ego import EgoVehicle
 
 EGO = "ego"
+OFFSET_TOLERANCE = 0.01  # SUMO stores lane shapes to 1 cm: lane spacings vary by that [m]
 
 
 class DrivingEnv(gym.Env[Any, Any]):
@@ -216,7 +217,10 @@ class DrivingEnv(gym.Env[Any, Any]):
             lane_change = self.road.lane_change(self._prev_lane, ego.last_lane)
         self._prev_lane = ego.last_lane
         off_road = pose is None or collision.kind is CollisionKind.OFF_ROAD
-        terminal = abs(offset) > self.config.max_offset or collision.happened or off_road
+        # offsets within OFFSET_TOLERANCE of o_m count as within: on a lane change with o_m at
+        # half the lane width (obstacle avoidance) the boundary itself must not end the episode
+        too_far = abs(offset) > self.config.max_offset + OFFSET_TOLERANCE
+        terminal = too_far or collision.happened or off_road
         speed_kmh = max(vehicle.speed, 0.0) * 3.6
         front_distance = NO_FRONT_DISTANCE
         front_speed = speed_kmh  # no vehicle ahead: relative velocity 0

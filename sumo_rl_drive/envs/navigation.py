@@ -58,6 +58,7 @@ class Navigator:
             route: Route = engine.router.route(start_edge, target)
             if cfg.min_route_length <= route.length <= cfg.max_route_length:
                 self._set(route, float(rng.uniform(0.3, 0.7)))
+                engine.set_ego_route("ego", list(route.edges))
                 return route
         raise RouteNotFoundError(
             f"no route of {cfg.min_route_length:.0f}-{cfg.max_route_length:.0f} m from edge "
@@ -102,3 +103,4 @@ class Navigator:
             return
         self.reroutes += 1
         self._set(route)
+        engine.set_ego_route("ego", list(route.edges))

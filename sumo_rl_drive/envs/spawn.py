@@ -3,6 +3,7 @@ when the scenario's lane is not in it."""
 
 from __future__ import annotations
 
+import itertools
 import math
 
 from sumo_rl_drive.envs.config import SpawnConfig
@@ -43,7 +44,7 @@ def straight_length(road: RoadMap, lane_id: str) -> float:
     while lane.id not in seen and total < MAX_ROAD:
         seen.add(lane.id)
         pts = lane.shape[:, :2]
-        for a, b in zip(pts[:-1], pts[1:], strict=True):
+        for a, b in itertools.pairwise(pts):
             seg = math.hypot(b[0] - a[0], b[1] - a[1])
             if seg < 1e-9:
                 continue

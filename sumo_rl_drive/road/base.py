@@ -136,6 +136,27 @@ class RoadMap(ABC):
         """Signed curvature [1/m] of the circle through the centre points at ``s`` and
         ``span`` metres ahead and behind along the road."""
 
+    def project(self, lane_id: str, x: float, y: float, yaw: float | None = None) -> LanePose:
+        """The pose relative to one given lane (not the nearest one), clamped to its ends.
+
+        This generic version samples the centre line every 0.5 m; backends override it.
+        """
+        lane = self.lane(lane_id)
+        s = np.linspace(0.0, lane.length, max(2, int(lane.length / 0.5) + 1))
+        pts = np.array([self.point_at(lane_id, float(v))[:2] for v in s])
+        d = np.hypot(pts[:, 0] - x, pts[:, 1] - y)
+        k = int(np.argmin(d))
+        a, b = pts[max(k - 1, 0)], pts[min(k + 1, len(pts) - 1)]
+        lane_yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+        lateral = -math.sin(lane_yaw) * (x - pts[k, 0]) + math.cos(lane_yaw) * (y - pts[k, 1])
+        heading = 0.0 if yaw is None else (yaw - lane_yaw + math.pi) % (2 * math.pi) - math.pi
+        return LanePose(lane_id, float(s[k]), lateral, heading, lane_yaw, lane.width, float(d[k]))
+
+    def exact_curvature(self, lane: str, s: float, span: float = 20.0) -> float:
+        """The curvature [1/m] of the circle through the centre points at ``s`` and ``span``
+        metres ahead and behind (computed from the geometry, never sampled)."""
+        return self.curvature(lane, s, span)
+
     def height_at(self, lane: str, s: float) -> float:
         """Height of the lane centre at ``s`` [m] (0 for flat maps)."""
         return 0.0

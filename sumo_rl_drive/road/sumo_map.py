@@ -24,6 +24,9 @@ CELL = 10.0  # grid cell size [m]
 REACH = 8.0  # a segment is indexed in every cell within this distance [m]
 LEVEL_TOLERANCE = 3.0  # lanes more than this above or below a query are another level [m]
 UNMARKED = {"none", "false", "0", "no"}
+# SUMO writes lane shapes to 1 cm, so neighbouring lanes can leave slivers of a few mm between
+# them; points within this of a lane's edge count as on it [m]
+ON_ROAD_TOLERANCE = 0.02
 CURVATURE_STEP = 1.0  # sampling of the curvature profile along a lane [m]
 PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than the nearest [m]
 
@@ -144,6 +147,8 @@ class SumoRoadMap(RoadMap):
 
     def _build_segments(self) -> None:
         p0, p1, lane_no, s0 = [], [], [], []
+        self._lane_segments: dict[str, NDArray[np.int64]] = {}
+        first = 0
         for lid in self._lane_ids:
             shape = self.lanes[lid].shape
             cum = self._cum[lid]
@@ -152,6 +157,8 @@ class SumoRoadMap(RoadMap):
             p1.append(shape[1:][keep])
             s0.append(cum[:-1][keep])
             lane_no.append(np.full(int(keep.sum()), self._lane_no[lid]))
+            self._lane_segments[lid] = np.arange(first, first + int(keep.sum()))
+            first += int(keep.sum())
         self._p0 = np.concatenate(p0)
         self._p1 = np.concatenate(p1)
         self._seg_lane = np.concatenate(lane_no)
@@ -241,9 +248,10 @@ class SumoRoadMap(RoadMap):
         if not ok.any():
             return None
         score = np.where(ok, dist, np.inf)
-        if prefer is not None and prefer in self._lane_no:
-            # among lanes about as near as the nearest (overlapping junction lanes), keep the
-            # preferred lane or one it leads to
+        if prefer is not None and prefer in self._lane_no and self._internal[seg[np.argmin(score)]]:
+            # inside a junction, among lanes about as near as the nearest (overlapping junction
+            # lanes), keep the preferred lane or one it leads to; between the parallel lanes of
+            # a road the nearest lane always wins
             keep = self._keep[prefer]
             mine = (self._seg_lane[seg][:, None] == keep[None, :]).any(axis=1)
             mine &= score <= score.min() + PREFER_SLACK
@@ -252,6 +260,24 @@ class SumoRoadMap(RoadMap):
         k = int(np.argmin(score))
         best = int(seg[k])
         lane_id = self._lane_ids[self._seg_lane[best]]
+        lane_yaw = float(self._yaw[best])
+        heading = float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0
+        return LanePose(
+            lane=lane_id,
+            s=float(self._s0[best] + t[k]),
+            offset=float(lateral[k]),
+            heading_error=heading,
+            lane_yaw=lane_yaw,
+            width=float(self._seg_width[best]),
+            distance=float(dist[k]),
+        )
+
+    def project(self, lane_id: str, x: float, y: float, yaw: float | None = None) -> LanePose:
+        """The pose relative to one given lane (not the nearest one), clamped to its ends."""
+        seg = self._lane_segments[self.lane(lane_id).id]
+        t, lateral, dist = self._project(seg, x, y)
+        k = int(np.argmin(dist))
+        best = int(seg[k])
         lane_yaw = float(self._yaw[best])
         heading = float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0
         return LanePose(
@@ -353,7 +379,7 @@ class SumoRoadMap(RoadMap):
             seg = self._grid.get(cell, self._empty)
             if len(seg):
                 t, _, dist = self._project(seg, float(x), float(y))
-                inside = dist <= self._seg_width[seg] / 2 + 1e-6
+                inside = dist <= self._seg_width[seg] / 2 + ON_ROAD_TOLERANCE
                 inside &= self._level_ok(seg, t, z, cell)
                 if inside.any():
                     out[i] = True

@@ -27,8 +27,10 @@ from sumo_rl_drive.sim.obstacles import Obstacles
 from sumo_rl_drive.sim.routing import Router
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
-from sumo_rl_drive.sim.topology import Topology
+from sumo_rl_drive.sim.topology import Topology, road_ahead
 from sumo_rl_drive.sim.traffic import BackgroundTraffic
+
+EGO_ROUTE_AHEAD = 400.0  # the ego twin's SUMO route reaches at least this far ahead [m]
 
 
 @dataclass
@@ -276,6 +278,7 @@ class SumoEngine:
         out = {}
         for m in moves:
             vid = m.vid
+            self._extend_ego_route(vid)
             leader = veh.getLeader(vid, 150.0) if vid in self._egos else None
             leader_t = (str(leader[0]), float(leader[1])) if leader and leader[0] else None
             front = self.front.get(vid)
@@ -290,6 +293,30 @@ class SumoEngine:
                 sumo_collisions=tuple(hits.get(vid, ())),
             )
         return EgoStep(report, out)
+
+    def _extend_ego_route(self, vid: str) -> None:
+        """Keep the road ahead in the ego twin's SUMO route (SUMO looks for leaders along the
+        route only); a route set with :meth:`set_ego_route` is kept while the ego is on it."""
+        veh = self.api.vehicle
+        route = veh.getRoute(vid)
+        index = veh.getRouteIndex(vid)
+        if index < len(route) - 1:
+            return
+        lane = veh.getLaneID(vid)
+        if lane in self.topology.lanes:
+            ahead = road_ahead(self.topology, lane, veh.getLanePosition(vid) + EGO_ROUTE_AHEAD)
+            if len(ahead) > 1:
+                veh.setRoute(vid, ahead)
+
+    def set_ego_route(self, vid: str, edges: list[str]) -> None:
+        """Give the ego twin a route (e.g. the navigation route) so its leaders are found
+        along it; raises for edges that do not connect."""
+        for e in edges:
+            self.topology.edge(e)
+        veh = self.api.vehicle
+        current = veh.getRoadID(vid)
+        if current in edges:
+            veh.setRoute(vid, edges[edges.index(current) :])
 
     def configure_front_vehicle(self, ego: str, config: FrontVehicleConfig) -> None:
         """Front-vehicle behaviour for ``ego`` (applies at once and after later resets)."""

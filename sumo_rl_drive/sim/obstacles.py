@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from sumo_rl_drive.sim.config import ObstacleConfig
-from sumo_rl_drive.sim.topology import Topology, follow_lane
+from sumo_rl_drive.sim.topology import Topology, follow_lane, road_ahead
 
 OBSTACLE_TYPE = "srd_obstacle"
 
@@ -65,7 +65,12 @@ class Obstacles:
         ex, ey = veh.getPosition(self.ego)
         yaw = np.radians(90.0 - veh.getAngle(self.ego))
         heading = np.array([np.cos(yaw), np.sin(yaw)])
+        alive = set(veh.getIDList())
         for oid, obs in list(self.active.items()):
+            if oid not in alive:  # SUMO dropped it (e.g. teleported): forget it
+                self.active.pop(oid)
+                self.removed += 1
+                continue
             ahead = float(np.dot(np.array([obs.x - ex, obs.y - ey]), heading))
             if ahead < -self.config.remove_behind - self.config.length:
                 self._remove(oid)
@@ -92,7 +97,8 @@ class Obstacles:
             return None
         lane_id, pos, _ = spot
         info = self.topo.lanes[lane_id]
-        pos = min(max(pos + self.config.length / 2, self.config.length), info.length)
+        # front bumper on the lane, not at its very end (a vehicle there would arrive at once)
+        pos = min(max(pos + self.config.length / 2, self.config.length), info.length - 0.1)
         x, y = self.api.simulation.convert2D(info.edge, pos - self.config.length / 2, info.index)
         for other in self.active.values():
             if np.hypot(other.x - x, other.y - y) < self.config.min_gap:
@@ -101,7 +107,7 @@ class Obstacles:
         oid = f"obstacle.{self.ego}.{self._counter}"
         self._counter += 1
         rid = f"{oid}.route"
-        self.api.route.add(rid, [info.edge])
+        self.api.route.add(rid, road_ahead(self.topo, lane_id, 200.0))
         veh.add(
             oid,
             rid,
