@@ -227,7 +227,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     tr = sub.add_parser("train", help="train SAC on a task, save it, evaluate it")
     tr.add_argument("--task", default="LaneKeeping-v0")
-    tr.add_argument("--steps", type=int, default=40_000, help="environment steps")
+    tr.add_argument("--steps", type=int, default=50_000, help="environment steps")
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--out", default="runs", help="output folder")
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -123,7 +123,7 @@ class TrainResult:
 
 def train(
     task: str = "LaneKeeping-v0",
-    steps: int = 40_000,
+    steps: int = 50_000,
     seed: int = 0,
     out_dir: Path = Path("runs"),
     progress: bool = True,

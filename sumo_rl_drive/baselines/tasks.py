@@ -165,11 +165,15 @@ class NavigationBaseline(_Base):
 
     LATERAL = 1.5  # curve speed limit: v^2 |kappa| <= this [m/s^2]
     BRAKE = 1.5  # comfortable deceleration toward the target [m/s^2]
+    DEADLOCK_STEPS = 30  # standing this long behind junction traffic breaks the wait [steps]
+    GO_STEPS = 20  # then the corridor check is off this long [steps]
 
     def reset(self, env: Any) -> None:
         super().reset(env)
         self._plan: Any = None
         self.tracker: PathTracker | None = None
+        self._waiting = 0
+        self._go = 0
 
     def _build(self, env: Any) -> None:
         """One path along the route: per edge the lane that leads on (changing lanes smoothly
@@ -229,6 +233,27 @@ class NavigationBaseline(_Base):
                     return path, succ
         return [], None
 
+    @staticmethod
+    def _junction_busy(e: Any, approach: float = 15.0, radius: float = 14.0) -> float | None:
+        """When approaching a junction that another vehicle is in or about to enter: the
+        distance to the end of the lane [m] (where to wait); else None."""
+        pose, lane = e.ego.pose, e.ego.pose.lane if e.ego.pose else None
+        if pose is None or lane is None or e.road.lane(lane).internal:
+            return None
+        info = e.road.lane(lane)
+        left = info.length - pose.s
+        if left > approach or info.next_straight is None:
+            return None
+        sc = e.state.scene
+        if not len(sc.yaws):
+            return None
+        jx, jy = info.shape[-1, 0], info.shape[-1, 1]
+        box = sc.ego
+        c, s = math.cos(box.yaw), math.sin(box.yaw)
+        fwd = c * (sc.centres[:, 0] - box.x) + s * (sc.centres[:, 1] - box.y)
+        near = np.hypot(sc.centres[:, 0] - jx, sc.centres[:, 1] - jy) < radius
+        return left if bool((near & (fwd > 0)).any()) else None
+
     def act(self, env: Any) -> np.ndarray:
         e = _env(env)
         if e.navigator.plan is not self._plan:
@@ -245,5 +270,16 @@ class NavigationBaseline(_Base):
         box = e.ego.footprint()
         to_go = max(min(st.distance_to_target, math.hypot(box.x - tx, box.y - ty)) - 1.0, 0.0)
         v_target = min(v_target, math.sqrt(2.0 * self.BRAKE * to_go))
-        pedal = self._follow(env, 3.6 * v_target, cone=True) if to_go > 0.5 else -1.0
+        stop_line = self._junction_busy(e)
+        if stop_line is not None and self._go <= 0:
+            v_target = min(v_target, math.sqrt(2.0 * 3.0 * max(stop_line - 1.0, 0.0)))
+        # a vehicle in the corridor ahead that waits for us (SUMO yields to the ego at
+        # junctions) would wait forever: after 3 s at a standstill, go on for 2 s
+        self._waiting = self._waiting + 1 if state.speed < 0.1 and to_go > 0.5 else 0
+        if self._waiting > self.DEADLOCK_STEPS:
+            self._go = self.GO_STEPS
+            self._waiting = 0
+        cone = self._go <= 0
+        self._go -= 1
+        pedal = self._follow(env, 3.6 * v_target, cone=cone) if to_go > 0.5 else -1.0
         return np.array([pedal, self.tracker.steer(state)], np.float32)

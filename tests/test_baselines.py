@@ -1,0 +1,41 @@
+"""Every task's reference controller reaches its documented figures (README) on a few
+fixed-seed episodes: proof each task is well posed."""
+
+from __future__ import annotations
+
+import pytest
+
+from sumo_rl_drive.baselines import BASELINES
+from sumo_rl_drive.training import evaluate_baseline
+
+SEEDS = (0, 1, 2)
+
+# task -> (minimum reward per step, maximum termination rate, minimum success rate)
+FIGURES = {
+    "CruiseControl-v0": (0.78, 0.0, 0.0),
+    "AdaptiveCruiseControl-v0": (0.72, 0.0, 0.0),
+    "LaneKeeping-v0": (0.85, 0.0, 0.0),
+    "LaneKeepingPixels-v0": (0.85, 0.0, 0.0),
+    "CombinedControl-v0": (0.85, 0.0, 0.0),
+    "CombinedControlPixels-v0": (0.85, 0.0, 0.0),
+    "AdaptiveCombinedControl-v0": (0.78, 0.0, 0.0),
+    "AdaptiveCombinedControlPixels-v0": (0.78, 0.0, 0.0),
+    "ObstacleAvoidance-v0": (0.85, 0.0, 0.0),
+    "Navigation-v0": (0.65, 0.0, 1.0),
+    "AdaptiveNavigation-v0": (0.55, 0.67, 0.33),
+}
+
+
+def test_every_task_has_a_baseline() -> None:
+    assert set(FIGURES) == set(BASELINES)
+
+
+@pytest.mark.parametrize("task", sorted(FIGURES))
+def test_baseline_figures(task: str) -> None:
+    reward, max_term, min_success = FIGURES[task]
+    r = evaluate_baseline(task, SEEDS)
+    print(f"{task}: {r.mean_reward_per_step:.3f} reward/step, termination {r.termination_rate:.0%}"
+          f", success {r.success_rate:.0%}, lengths {r.lengths}")  # fmt: skip
+    assert r.mean_reward_per_step >= reward
+    assert r.termination_rate <= max_term + 1e-9
+    assert r.success_rate >= min_success - 1e-9
