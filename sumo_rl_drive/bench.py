@@ -187,7 +187,7 @@ class EnvBenchRow:
     step_us: float  # mean time of env.step (resets excluded) [µs]
     resets: int
     reset_ms: float  # median time of env.reset [ms]
-    floor_step_us: float  # libsumo floor on the same map: moveToXY + simulationStep [µs]
+    floor_step_us: float  # libsumo floor, same map and traffic: moveToXY + simulationStep [µs]
 
     @property
     def steps_per_s(self) -> float:
@@ -200,14 +200,17 @@ class EnvBenchRow:
         return d
 
 
-def _libsumo_floor(network: str, steps: int) -> float:
-    """µs per step of the least any env on SUMO does: move one vehicle, step."""
+def _libsumo_floor(network: str, steps: int, lane: str, traffic: TrafficConfig) -> float:
+    """µs per step of the least any env on SUMO does: move one vehicle, step (with the same
+    background traffic as the task)."""
     import math
 
     with SumoSession(network, seed=0) as s:
         e = s.engine
-        lane = next(iter(e.topology.lanes))
+        e.configure_traffic(traffic)
+        s.reset(0)
         e.add_ego("floor", lane, 10.0)
+        e.populate_traffic()
         e.step()
         api = e.api
         x, y = api.vehicle.getPosition("floor")
@@ -246,10 +249,11 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
                 t = time.perf_counter()
                 env.reset()
                 reset_times.append(time.perf_counter() - t)
-        network = env.config.network
+        network, traffic = env.config.network, env.config.traffic
+        lane = env.spawns[0][0]
     finally:
         env.close()
-    floor = _libsumo_floor(network, steps)
+    floor = _libsumo_floor(network, steps, lane, traffic)
     return EnvBenchRow(
         task,
         steps,
@@ -257,4 +261,61 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
         len(reset_times),
         1000 * statistics.median(reset_times),
         floor,
+    )
+
+
+@dataclass(frozen=True)
+class PeerBenchRow:
+    """A peer simulator measured in the same run (random actions)."""
+
+    name: str
+    steps_per_s: float
+    step_seconds: float  # simulated time per step [s]
+
+    @property
+    def sim_seconds_per_s(self) -> float:
+        """Simulated seconds per wall-clock second."""
+        return self.steps_per_s * self.step_seconds
+
+
+def bench_highway_env(steps: int = 200, seed: int = 0) -> PeerBenchRow | None:
+    """highway-env's ``highway-fast-v0`` with its 84x84x4 grayscale observation, or None when
+    highway-env (the ``peers`` extra) is not installed."""
+    import importlib.util
+    import os
+
+    if importlib.util.find_spec("highway_env") is None:
+        return None
+    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+    import gymnasium as gym
+    import highway_env  # noqa: F401  (registers its envs)
+
+    config = {
+        "observation": {
+            "type": "GrayscaleObservation",
+            "observation_shape": (84, 84),
+            "stack_size": 4,
+            "weights": [0.2989, 0.5870, 0.1140],
+            "scaling": 1.75,
+        },
+    }
+    env = gym.make("highway-fast-v0", config=config)
+    try:
+        env.action_space.seed(seed)
+        env.reset(seed=seed)
+        step_time, done = 0.0, 0
+        while done < steps:
+            action = env.action_space.sample()
+            t = time.perf_counter()
+            _, _, term, trunc, _ = env.step(action)
+            step_time += time.perf_counter() - t
+            done += 1
+            if term or trunc:
+                env.reset()
+        cfg = env.unwrapped.config
+        seconds = 1.0 / float(cfg["policy_frequency"])
+    finally:
+        env.close()
+    return PeerBenchRow(
+        "highway-env highway-fast-v0 (84x84x4 grayscale)", steps / step_time, seconds
     )

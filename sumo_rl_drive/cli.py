@@ -54,6 +54,32 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             )  # fmt: skip
         console.print(et)
         results["envs"] = [r.as_dict() for r in env_rows]
+        if args.peers:
+            from sumo_rl_drive.bench import bench_highway_env
+
+            peer = bench_highway_env()
+            if peer is None:
+                console.print("highway-env not installed (pip extra 'peers'): no peer comparison")
+            else:
+                pt = Table(title="simulated seconds per wall-clock second (same run)")
+                for col in ("env", "steps/s", "s per step", "sim s / s", "ours ÷ peer"):
+                    pt.add_column(col, justify="right")
+                pt.add_row(
+                    peer.name, f"{peer.steps_per_s:.1f}", f"{peer.step_seconds:g}",
+                    f"{peer.sim_seconds_per_s:.1f}", "1.0",
+                )  # fmt: skip
+                for row in env_rows:
+                    ours = row.steps_per_s * 0.1
+                    pt.add_row(
+                        row.task, f"{row.steps_per_s:,.0f}", "0.1", f"{ours:.0f}",
+                        f"{ours / peer.sim_seconds_per_s:.1f}",
+                    )  # fmt: skip
+                console.print(pt)
+                results["peers"] = {
+                    "name": peer.name,
+                    "steps_per_s": peer.steps_per_s,
+                    "sim_seconds_per_s": peer.sim_seconds_per_s,
+                }
 
     if args.reset_options:
         opts = bench_reset_options(tuple(args.maps))
@@ -210,7 +236,19 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--tasks",
         nargs="*",
-        default=["LaneKeeping-v0", "LaneKeepingPixels-v0"],
+        default=[
+            "CruiseControl-v0",
+            "AdaptiveCruiseControl-v0",
+            "LaneKeeping-v0",
+            "LaneKeepingPixels-v0",
+            "CombinedControl-v0",
+            "CombinedControlPixels-v0",
+            "AdaptiveCombinedControl-v0",
+            "AdaptiveCombinedControlPixels-v0",
+            "ObstacleAvoidance-v0",
+            "Navigation-v0",
+            "AdaptiveNavigation-v0",
+        ],
         help="registered tasks to time (none: skip)",
     )
     bench.add_argument("--resets", type=int, default=30)
@@ -222,6 +260,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument(
         "--no-render", dest="render", action="store_false", help="skip the renderer timing"
+    )
+    bench.add_argument(
+        "--no-peers", dest="peers", action="store_false", help="skip the highway-env comparison"
     )
     bench.set_defaults(func=_cmd_bench)
 

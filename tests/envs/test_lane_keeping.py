@@ -67,11 +67,10 @@ def test_same_seed_same_trajectory() -> None:
 def test_large_offset_terminates_with_zero_reward() -> None:
     env = gym.make("sumo_rl_drive/LaneKeeping-v0")
     env.reset(seed=1)
-    steps = 0
-    for steps in range(1, 501):
+    steps, term, trunc = 0, False, False
+    while not term and steps < 500:
         _, reward, term, trunc, info = env.step(np.array([0.4], dtype=np.float32))
-        if term:
-            break
+        steps += 1
     env.close()
     assert term and not trunc and steps > 5
     assert abs(info["offset"]) > 1.62 or info["collision"] != "none"

@@ -40,14 +40,14 @@ def _inside(space: gym.Space, obs: object) -> bool:
 def test_random_rollout_stays_in_spaces(task: str) -> None:
     env = gym.make(f"sumo_rl_drive/{task}")
     env.action_space.seed(0)
-    obs, info = env.reset(seed=0)
+    obs, _ = env.reset(seed=0)
     assert _inside(env.observation_space, obs)
     for _ in range(500):
-        obs, reward, term, trunc, info = env.step(env.action_space.sample())
+        obs, reward, term, trunc, _ = env.step(env.action_space.sample())
         assert _inside(env.observation_space, obs), task
         assert -1.0 <= reward <= 1.0
         if term or trunc:
-            obs, info = env.reset()
+            obs, _ = env.reset()
     env.close()
 
 
@@ -85,12 +85,13 @@ def test_pixel_and_stacked_shapes() -> None:
 def test_cruise_control_never_reaches_the_road_end() -> None:
     env = gym.make("sumo_rl_drive/CruiseControl-v0").unwrapped
     env.reset(seed=0)
-    for steps in range(1, 281):
+    steps = 0
+    trunc = False
+    while not trunc:
         _, _, term, trunc, info = env.step(np.array([1.0], dtype=np.float32))
+        steps += 1
         assert not term
-        if trunc:
-            break
-    assert steps == 280 and trunc
+    assert steps == 280
     assert info["speed"] > 150.0  # full throttle all the way
     assert env.road_left() > 500.0  # far from the end of the straight
     env.close()
@@ -199,10 +200,10 @@ def test_env_takes_a_scenario_file(tmp_path: Path) -> None:
     text = scenario_path("LaneKeeping-v0").read_text().replace("time_limit: 3000", "time_limit: 7")
     env = gym.make("sumo_rl_drive/LaneKeeping-v0", scenario=str(_write(tmp_path, text)))
     env.reset(seed=0)
-    for steps in range(1, 10):
+    steps, term, trunc = 0, False, False
+    while not (term or trunc) and steps < 10:
         _, _, term, trunc, _ = env.step(np.array([0.0], dtype=np.float32))
-        if term or trunc:
-            break
+        steps += 1
     assert trunc and steps == 7
     env.close()
 
@@ -237,7 +238,7 @@ def test_a_generated_network(task: str, grid_net: Path) -> None:
     obs, _ = env.reset(seed=0)
     assert env.observation_space.contains(obs)
     for _ in range(50):
-        obs, r, term, trunc, _ = env.step(env.action_space.sample())
+        obs, _, term, trunc, _ = env.step(env.action_space.sample())
         if term or trunc:
             env.reset()
     env.close()
