@@ -23,8 +23,13 @@ OVERSPEED_PENALTY = 0.15
 STANDSTILL = 0.5  # below this the car counts as standing [km/h]
 
 
-def _speed_term(v: float, v_target: float) -> float:
-    return min(abs(v - v_target) / SPEED_SCALE, MAX_SPEED_PENALTY)
+def _moving(v: float, v_target: float) -> float:
+    """The cruise-control cases for a moving car: 1 - min(|v - v_t|/153, 0.85), a further
+    -0.15 at or above v_t + 0.5."""
+    penalty = min(abs(v - v_target) / SPEED_SCALE, MAX_SPEED_PENALTY)
+    if v < v_target + STANDSTILL:
+        return 1.0 - penalty
+    return 1.0 - penalty - OVERSPEED_PENALTY
 
 
 def min_distance(v: float) -> float:
@@ -37,10 +42,7 @@ def cruise_control(v: float, v_target: float, terminal: bool) -> float:
     1 - min(|v - v_t|/153, 0.85), with a further -0.15 at or above v_t + 0.5."""
     if (v < STANDSTILL and v_target > 0) or terminal:
         return 0.0
-    penalty = _speed_term(v, v_target)
-    if v < v_target + STANDSTILL:
-        return 1.0 - penalty
-    return 1.0 - penalty - OVERSPEED_PENALTY
+    return _moving(v, v_target)
 
 
 def adaptive_cruise_control(v: float, v_target: float, d: float, terminal: bool) -> float:
@@ -53,10 +55,7 @@ def adaptive_cruise_control(v: float, v_target: float, d: float, terminal: bool)
         return 0.15 - (dm - d) / (20.0 * dm)
     if v < STANDSTILL and v_target > 0 and d > 5.0:
         return 0.0
-    penalty = _speed_term(v, v_target)
-    if v < v_target + STANDSTILL:
-        return 1.0 - penalty
-    return 1.0 - penalty - OVERSPEED_PENALTY
+    return _moving(v, v_target)
 
 
 def lane_keeping(
@@ -81,11 +80,7 @@ def combined_control(
     """r_cc = r_c - 1 + r_l in [-1, 1]; -1 on a terminal step."""
     if terminal:
         return -1.0
-    return (
-        cruise_control(v, v_target, False)
-        - 1.0
-        + lane_keeping(offset, steer, prev_steer, max_offset, False)
-    )
+    return _combine(cruise_control(v, v_target, False), offset, steer, prev_steer, max_offset)
 
 
 def adaptive_combined_control(
@@ -101,11 +96,15 @@ def adaptive_combined_control(
     """r_acc = r_ac - 1 + r_l in [-1, 1]; -1 on a terminal step."""
     if terminal:
         return -1.0
-    return (
-        adaptive_cruise_control(v, v_target, d, False)
-        - 1.0
-        + lane_keeping(offset, steer, prev_steer, max_offset, False)
-    )
+    r_ac = adaptive_cruise_control(v, v_target, d, False)
+    return _combine(r_ac, offset, steer, prev_steer, max_offset)
+
+
+def _combine(
+    speed_reward: float, offset: float, steer: float, prev_steer: float, max_offset: float
+) -> float:
+    """A speed reward in [0, 1] minus 1 plus the lane-keeping reward (thesis 3.3.4)."""
+    return speed_reward - 1.0 + lane_keeping(offset, steer, prev_steer, max_offset, False)
 
 
 def obstacle_avoidance(

@@ -204,6 +204,36 @@ def smooth_z(s: float, crossing: float) -> float:
     return BRIDGE_HEIGHT * (1.0 - (3 * u * u - 2 * u * u * u))
 
 
+def lobe(
+    name: str,
+    start: tuple[float, float],
+    heading_deg: float,
+    half: list[tuple[float, float]],
+    middle: float,
+    sign: float,
+) -> tuple[list[tuple[str, list[tuple[float, float]]]], list[tuple[float, float]]]:
+    """One lobe of the eight: the arcs ``half`` (radius [m], angle [deg]), a middle straight,
+    the arcs again in reverse order; ``sign`` -1 turns right, +1 left. Returns the edges'
+    (id, shape points) and the nodes between them; the lobe must close back to the mirror
+    image of ``start``."""
+    t = Turtle(*start, math.radians(heading_deg))
+    parts: list[tuple[str, list[tuple[float, float]]]] = []
+    nodes = [start]
+    for r, a in half:
+        t.arc(r, sign * a)
+        parts.append((f"{name}_{len(parts) + 1}", t.take()))
+        nodes.append((t.x, t.y))
+    t.straight(middle)
+    parts.append((f"{name}_{len(parts) + 1}", t.take()))
+    nodes.append((t.x, t.y))
+    for r, a in reversed(half):
+        t.arc(r, sign * a)
+        parts.append((f"{name}_{len(parts) + 1}", t.take()))
+        nodes.append((t.x, t.y))
+    assert abs(t.y + start[1]) < 0.05 and abs(t.x - start[0]) < 0.05, (t.x, t.y)
+    return parts, nodes
+
+
 def highway_eight() -> None:
     net = PlainNet("highway_eight")
     net.types.append(
@@ -224,38 +254,8 @@ def highway_eight() -> None:
     e_start = (le * c45, le * c45)  # heading 45 deg
     w_start = (-lw * c45, lw * c45)  # heading 135 deg
 
-    # East lobe: arcs east_half, middle straight, arcs reversed.
-    t = Turtle(*e_start, math.radians(45.0))
-    east_parts: list[tuple[str, list[tuple[float, float]]]] = []
-    nodes_e = [e_start]
-    for i, (r, a) in enumerate(east_half):
-        t.arc(r, -a)
-        east_parts.append((f"east_{i + 1}", t.take()))
-        nodes_e.append((t.x, t.y))
-    t.straight(east_middle)
-    east_parts.append((f"east_{len(east_half) + 1}", t.take()))
-    nodes_e.append((t.x, t.y))
-    for i, (r, a) in enumerate(reversed(east_half)):
-        t.arc(r, -a)
-        east_parts.append((f"east_{len(east_half) + 2 + i}", t.take()))
-        nodes_e.append((t.x, t.y))
-    assert abs(t.y + e_start[1]) < 0.05 and abs(t.x - e_start[0]) < 0.05, (t.x, t.y)
-
-    t = Turtle(*w_start, math.radians(135.0))
-    west_parts: list[tuple[str, list[tuple[float, float]]]] = []
-    nodes_w = [w_start]
-    for i, (r, a) in enumerate(west_half):
-        t.arc(r, a)
-        west_parts.append((f"west_{i + 1}", t.take()))
-        nodes_w.append((t.x, t.y))
-    t.straight(west_middle)
-    west_parts.append((f"west_{len(west_half) + 1}", t.take()))
-    nodes_w.append((t.x, t.y))
-    for i, (r, a) in enumerate(reversed(west_half)):
-        t.arc(r, a)
-        west_parts.append((f"west_{len(west_half) + 2 + i}", t.take()))
-        nodes_w.append((t.x, t.y))
-    assert abs(t.y + w_start[1]) < 0.05 and abs(t.x - w_start[0]) < 0.05, (t.x, t.y)
+    east_parts, nodes_e = lobe("east", e_start, 45.0, east_half, east_middle, -1.0)
+    west_parts, nodes_w = lobe("west", w_start, 135.0, west_half, west_middle, +1.0)
 
     for i, (x, y) in enumerate(nodes_e):
         net.node(f"E{i}", x, y)

@@ -258,33 +258,31 @@ class SumoRoadMap(RoadMap):
             if mine.any():
                 score = np.where(mine, score, np.inf)
         k = int(np.argmin(score))
-        best = int(seg[k])
-        lane_id = self._lane_ids[self._seg_lane[best]]
-        lane_yaw = float(self._yaw[best])
-        heading = float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0
-        return LanePose(
-            lane=lane_id,
-            s=float(self._s0[best] + t[k]),
-            offset=float(lateral[k]),
-            heading_error=heading,
-            lane_yaw=lane_yaw,
-            width=float(self._seg_width[best]),
-            distance=float(dist[k]),
-        )
+        return self._pose(seg, k, t, lateral, dist, yaw)
 
     def project(self, lane_id: str, x: float, y: float, yaw: float | None = None) -> LanePose:
         """The pose relative to one given lane (not the nearest one), clamped to its ends."""
         seg = self._lane_segments[self.lane(lane_id).id]
         t, lateral, dist = self._project(seg, x, y)
-        k = int(np.argmin(dist))
+        return self._pose(seg, int(np.argmin(dist)), t, lateral, dist, yaw)
+
+    def _pose(
+        self,
+        seg: NDArray[np.int64],
+        k: int,
+        t: FloatArray,
+        lateral: FloatArray,
+        dist: FloatArray,
+        yaw: float | None,
+    ) -> LanePose:
+        """The LanePose of candidate ``k`` of the projections onto segments ``seg``."""
         best = int(seg[k])
         lane_yaw = float(self._yaw[best])
-        heading = float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0
         return LanePose(
-            lane=lane_id,
+            lane=self._lane_ids[self._seg_lane[best]],
             s=float(self._s0[best] + t[k]),
             offset=float(lateral[k]),
-            heading_error=heading,
+            heading_error=float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0,
             lane_yaw=lane_yaw,
             width=float(self._seg_width[best]),
             distance=float(dist[k]),
