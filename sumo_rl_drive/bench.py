@@ -312,7 +312,7 @@ def bench_highway_env(steps: int = 200, seed: int = 0) -> PeerBenchRow | None:
             done += 1
             if term or trunc:
                 env.reset()
-        cfg = env.unwrapped.config
+        cfg = env.unwrapped.config  # type: ignore[attr-defined]
         seconds = 1.0 / float(cfg["policy_frequency"])
     finally:
         env.close()

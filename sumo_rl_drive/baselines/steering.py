@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_rl_drive.road.base import RoadMap
+from sumo_rl_drive.road.base import LanePose, RoadMap
 from sumo_rl_drive.vehicle.config import VehicleParams
 from sumo_rl_drive.vehicle.dynamics import VehicleState
 
@@ -58,6 +58,7 @@ class StanleyController:
         lf = p.cog_to_front_axle
         fx = state.x + lf * math.cos(state.yaw)
         fy = state.y + lf * math.sin(state.yaw)
+        pose: LanePose | None
         if lane is not None:
             pose = self.road.project(lane, fx, fy, yaw=state.yaw)
         else:
