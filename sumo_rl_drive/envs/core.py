@@ -88,7 +88,6 @@ class DrivingEnv(gym.Env[Any, Any]):
         self._throttle: ThrottleScheduler | None = None
         self._target: TargetSpeedScheduler | None = None
         self._road_end: tuple[float, float, float, float, float] = (0.0, 0.0, 1.0, 0.0, math.inf)
-        self._nav: NavigationStatus | None = None
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(
@@ -109,6 +108,11 @@ class DrivingEnv(gym.Env[Any, Any]):
         index = int(rng.integers(len(self.spawns)))
         if options and "spawn" in options:
             index = int(options["spawn"])
+            if not 0 <= index < len(self.spawns):
+                raise ValueError(
+                    f"{self.config.name}: options['spawn'] = {index} is not a spawn point "
+                    f"index (0-{len(self.spawns) - 1})"
+                )
         lane, s = self.spawns[index]
         self.ego.place(lane, s, self.config.spawn.speed / 3.6)
         self._remember_road_end(lane, s)
