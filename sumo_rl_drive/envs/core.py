@@ -16,7 +16,7 @@ import numpy as np
 
 from sumo_rl_drive.envs.actions import ActionSpec, make_action
 from sumo_rl_drive.envs.config import TaskConfig
-from sumo_rl_drive.envs.navigation import NavigationStatus, Navigator
+from sumo_rl_drive.envs.navigation import Navigator
 from sumo_rl_drive.envs.observations import VECTORS, PixelObservation, VectorObservation
 from sumo_rl_drive.envs.rewards import REWARDS
 from sumo_rl_drive.envs.schedules import TargetSpeedScheduler, ThrottleScheduler
