@@ -1,0 +1,681 @@
+"""Hyperparameter files: one YAML file per (task, algorithm), ``train/<task>/<algo>.yaml``.
+
+Each file is validated into a frozen pydantic model of its algorithm (:class:`DQNConfig`,
+:class:`QRDQNConfig`, :class:`IQNConfig`, :class:`DDPGConfig`, :class:`TD3Config`,
+:class:`SACConfig`, :class:`TQCConfig`; Double DQN uses :class:`DQNConfig`). A key a file leaves
+out takes the model's default, which is the default of the algorithm's constructor (SB3,
+sb3-contrib, or ours); the files carry thesis table 4.1 and the project's choices
+(``docs/algorithms/hyperparameters.md``).
+
+- :func:`load_hyperparameters` reads and validates one file;
+- :func:`make_model` builds the model for any (task, algorithm) pair, creating the task's env
+  with the algorithm's ``action_type`` when none is given; keyword overrides are validated like
+  file values.
+
+Every problem is a :class:`HyperparameterError` naming the file (or ``override``), the key and
+the reason; unknown task or algorithm names list the known ones.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, ClassVar, Literal, get_args
+
+import gymnasium as gym
+import numpy as np
+import yaml
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    NonNegativeInt,
+    PositiveFloat,
+    PositiveInt,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+from sb3_contrib import QRDQN, TQC
+from stable_baselines3 import DDPG, DQN, SAC, TD3
+from stable_baselines3.common.noise import NormalActionNoise
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
+from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
+from stable_baselines3.common.type_aliases import GymEnv
+
+from sumo_rl_drive.algos import SHARED_EXTRACTOR_POLICIES, DoubleDQN, ImageVectorExtractor
+from sumo_rl_drive.algos.iqn import IQN
+from sumo_rl_drive.envs import ENVS, NAMESPACE
+
+ActionType = Literal["discrete", "continuous"]
+
+TASKS: tuple[str, ...] = tuple(ENVS)
+"""The task ids that have hyperparameter files (``sumo_rl_drive.envs.ENVS``)."""
+
+FEATURES_EXTRACTORS: dict[str, type[BaseFeaturesExtractor]] = {
+    "ImageVectorExtractor": ImageVectorExtractor,
+}
+"""Features extractors a file may name, by the name used in the file."""
+
+TRAIN_DIR_ENV = "SUMO_RL_DRIVE_TRAIN_DIR"
+"""Environment variable that replaces the default folder of the hyperparameter files."""
+
+
+class HyperparameterError(ValueError):
+    """An unknown task or algorithm, a missing or unreadable file, or an invalid value."""
+
+
+class HyperparameterFileNotFoundError(HyperparameterError, FileNotFoundError):
+    """The hyperparameter file of a (task, algorithm) pair does not exist."""
+
+
+def train_dir() -> Path:
+    """The folder of the hyperparameter files: ``$SUMO_RL_DRIVE_TRAIN_DIR`` or the repository's
+    ``train/``."""
+    env = os.environ.get(TRAIN_DIR_ENV)
+    if env:
+        return Path(env)
+    return Path(__file__).resolve().parents[1] / "train"
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class ExtractorKwargs(_Frozen):
+    """Keyword arguments of :class:`~sumo_rl_drive.algos.ImageVectorExtractor`."""
+
+    cnn_output_dim: PositiveInt = Field(
+        default=256, description="size e of the image embedding after the Nature CNN [units]"
+    )
+    vector_net_arch: tuple[PositiveInt, ...] | None = Field(
+        default=None,
+        description="hidden widths of a ReLU MLP on the vector part [units]; none: pass-through",
+    )
+
+
+class PolicyKwargs(_Frozen):
+    """``policy_kwargs`` shared by every algorithm."""
+
+    net_arch: tuple[PositiveInt, ...] = Field(
+        min_length=1,
+        description=(
+            "hidden widths of the ReLU MLP(s) after the extractor [units per layer]: Q-network "
+            "(IQN: head after the product with the cosine embedding), or actor and critics alike"
+        ),
+    )
+    features_extractor_class: Literal["ImageVectorExtractor"] | None = Field(
+        default=None,
+        description=(
+            "features extractor for Dict(image, vector) observations; none: the policy's own "
+            "(Flatten for MlpPolicy; ImageVectorExtractor for the SharedExtractor policies)"
+        ),
+    )
+    features_extractor_kwargs: ExtractorKwargs | None = Field(
+        default=None, description="arguments of the features extractor"
+    )
+
+    def to_sb3(self) -> dict[str, Any]:
+        """The ``policy_kwargs`` dict for the algorithm's constructor (classes resolved)."""
+        out: dict[str, Any] = self.model_dump(
+            exclude={"net_arch", "features_extractor_class", "features_extractor_kwargs"}
+        )
+        out["net_arch"] = list(self.net_arch)
+        if self.features_extractor_class is not None:
+            out["features_extractor_class"] = FEATURES_EXTRACTORS[self.features_extractor_class]
+        if self.features_extractor_kwargs is not None:
+            kwargs = self.features_extractor_kwargs
+            out["features_extractor_kwargs"] = {
+                "cnn_output_dim": kwargs.cnn_output_dim,
+                "vector_net_arch": (
+                    None if kwargs.vector_net_arch is None else list(kwargs.vector_net_arch)
+                ),
+            }
+        return out
+
+
+class QRDQNPolicyKwargs(PolicyKwargs):
+    """``policy_kwargs`` of QR-DQN."""
+
+    n_quantiles: PositiveInt = Field(
+        default=200, description="number of fixed quantile midpoints per action"
+    )
+
+
+class TQCPolicyKwargs(PolicyKwargs):
+    """``policy_kwargs`` of TQC."""
+
+    n_quantiles: PositiveInt = Field(
+        default=25, description="number of quantiles m of each critic's return distribution"
+    )
+    n_critics: PositiveInt = Field(default=2, description="number of distributional critics n")
+
+
+class ActionNoise(_Frozen):
+    """Exploration noise added to the deterministic action (thesis 2.5: ε ~ N(0, σ))."""
+
+    type: Literal["normal"] = Field(
+        default="normal", description="noise process: independent Gaussian noise per step"
+    )
+    sigma: PositiveFloat = Field(
+        description="standard deviation σ per action component [action units; actions in [-1, 1]]"
+    )
+
+    def build(self, n_actions: int) -> NormalActionNoise:
+        """The SB3 noise object for an action vector of ``n_actions`` components."""
+        return NormalActionNoise(
+            mean=np.zeros(n_actions), sigma=np.full(n_actions, self.sigma, dtype=np.float64)
+        )
+
+
+_META_KEYS = frozenset({"action_type", "policy", "policy_kwargs"})
+
+
+class OffPolicyConfig(_Frozen):
+    """Settings every off-policy algorithm has; the subclasses add their own.
+
+    Meta keys (``action_type``, ``policy``, ``policy_kwargs``) are not constructor arguments as
+    they stand; every other field is passed to the algorithm's constructor unchanged.
+    """
+
+    ACTION_TYPE: ClassVar[ActionType]
+    POLICIES: ClassVar[tuple[str, ...]]
+
+    action_type: ActionType = Field(
+        description="the env's action_type: 'discrete' (relative control) or 'continuous'"
+    )
+    policy: str = Field(
+        description="policy alias (MlpPolicy, MultiInputPolicy) or a SharedExtractor*Policy"
+    )
+    policy_kwargs: PolicyKwargs = Field(description="network architecture and extractor")
+    learning_rate: PositiveFloat = Field(description="Adam step size (all networks)")
+    buffer_size: PositiveInt = Field(
+        default=1_000_000, description="replay buffer capacity [transitions]"
+    )
+    learning_starts: NonNegativeInt = Field(
+        default=100, description="environment steps collected before the first gradient update"
+    )
+    batch_size: PositiveInt = Field(description="mini-batch size [transitions per update]")
+    tau: float = Field(gt=0.0, le=1.0, description="Polyak coefficient of target updates (1: copy)")
+    gamma: float = Field(default=0.99, ge=0.0, lt=1.0, description="discount factor γ")
+    train_freq: PositiveInt = Field(description="environment steps between training phases")
+    gradient_steps: int = Field(
+        default=1,
+        ge=-1,
+        description="gradient updates per training phase (-1: as many as environment steps)",
+    )
+    n_steps: PositiveInt = Field(default=1, description="n of the n-step return targets")
+
+    @field_validator("action_type")
+    @classmethod
+    def _check_action_type(cls, value: str) -> str:
+        if value != cls.ACTION_TYPE:
+            raise ValueError(f"this algorithm needs action_type {cls.ACTION_TYPE!r}")
+        return value
+
+    @field_validator("policy")
+    @classmethod
+    def _check_policy(cls, value: str) -> str:
+        if value not in cls.POLICIES:
+            raise ValueError(
+                f"unknown policy for this algorithm (known: {', '.join(cls.POLICIES)})"
+            )
+        return value
+
+    @field_validator("gradient_steps")
+    @classmethod
+    def _check_gradient_steps(cls, value: int) -> int:
+        if value == 0:
+            raise ValueError("must be -1 or at least 1")
+        return value
+
+    @model_validator(mode="after")
+    def _check_extractor(self) -> OffPolicyConfig:
+        kwargs = self.policy_kwargs
+        if self.policy == "MlpPolicy" and kwargs.features_extractor_class is not None:
+            raise ValueError(
+                "policy_kwargs.features_extractor_class needs Dict observations: use "
+                "MultiInputPolicy (or a SharedExtractor*Policy), not MlpPolicy"
+            )
+        shared = self.policy.startswith("SharedExtractor")
+        if (
+            kwargs.features_extractor_kwargs is not None
+            and kwargs.features_extractor_class is None
+            and not shared
+        ):
+            raise ValueError(
+                "policy_kwargs.features_extractor_kwargs given without features_extractor_class"
+            )
+        return self
+
+    def algorithm_kwargs(self, env: GymEnv) -> dict[str, Any]:
+        """Constructor arguments besides ``policy``, ``env``, ``seed`` and run settings."""
+        kwargs = {name: getattr(self, name) for name in type(self).model_fields}
+        for name in _META_KEYS:
+            kwargs.pop(name)
+        kwargs["policy_kwargs"] = self.policy_kwargs.to_sb3()
+        return kwargs
+
+    def policy_class(self) -> str | type:
+        """The policy argument: an SB3 alias string or a SharedExtractor*Policy class."""
+        for policy in SHARED_EXTRACTOR_POLICIES.values():
+            if policy.__name__ == self.policy:
+                return policy
+        return self.policy
+
+
+_VALUE_POLICIES = ("MlpPolicy", "MultiInputPolicy")
+
+
+class _ValueBasedConfig(OffPolicyConfig):
+    """The DQN family: discrete actions, ε-greedy exploration, periodic target updates."""
+
+    ACTION_TYPE: ClassVar[ActionType] = "discrete"
+    POLICIES: ClassVar[tuple[str, ...]] = _VALUE_POLICIES
+
+    batch_size: PositiveInt = Field(default=32, description="mini-batch size [transitions]")
+    tau: float = Field(
+        default=1.0, gt=0.0, le=1.0, description="Polyak coefficient of target updates (1: copy)"
+    )
+    train_freq: PositiveInt = Field(
+        default=4, description="environment steps between gradient updates"
+    )
+    target_update_interval: PositiveInt = Field(
+        default=10_000, description="environment steps between target-network updates (C)"
+    )
+    exploration_initial_eps: float = Field(
+        default=1.0, ge=0.0, le=1.0, description="ε of ε-greedy at the start"
+    )
+    exploration_fraction: float = Field(
+        ge=0.0, le=1.0, description="fraction of learn()'s total_timesteps over which ε decays"
+    )
+    exploration_final_eps: float = Field(ge=0.0, le=1.0, description="ε after the linear decay")
+    max_grad_norm: PositiveFloat | None = Field(
+        description="gradient-norm clipping threshold (none: no clipping)"
+    )
+
+    @model_validator(mode="after")
+    def _check_eps(self) -> _ValueBasedConfig:
+        if self.exploration_final_eps > self.exploration_initial_eps:
+            raise ValueError("exploration_final_eps must not exceed exploration_initial_eps")
+        return self
+
+
+class DQNConfig(_ValueBasedConfig):
+    """DQN and Double DQN (``stable_baselines3.DQN`` defaults)."""
+
+    learning_rate: PositiveFloat = Field(default=1e-4, description="Adam step size")
+    exploration_fraction: float = Field(
+        default=0.1, ge=0.0, le=1.0, description="fraction of total_timesteps over which ε decays"
+    )
+    exploration_final_eps: float = Field(
+        default=0.05, ge=0.0, le=1.0, description="ε after the linear decay"
+    )
+    max_grad_norm: PositiveFloat | None = Field(
+        default=10.0, description="gradient-norm clipping threshold (none: no clipping)"
+    )
+
+
+class _QuantileConfig(_ValueBasedConfig):
+    """Defaults shared by QR-DQN and IQN (``sb3_contrib.QRDQN``)."""
+
+    learning_rate: PositiveFloat = Field(default=5e-5, description="Adam step size")
+    exploration_fraction: float = Field(
+        default=0.005, ge=0.0, le=1.0, description="fraction of total_timesteps over which ε decays"
+    )
+    exploration_final_eps: float = Field(
+        default=0.01, ge=0.0, le=1.0, description="ε after the linear decay"
+    )
+    max_grad_norm: PositiveFloat | None = Field(
+        default=None, description="gradient-norm clipping threshold (none: no clipping)"
+    )
+
+
+class QRDQNConfig(_QuantileConfig):
+    """QR-DQN (``sb3_contrib.QRDQN`` defaults; ``n_quantiles`` is a policy argument)."""
+
+    policy_kwargs: QRDQNPolicyKwargs = Field(description="network, extractor, quantiles")
+
+
+class IQNConfig(_QuantileConfig):
+    """IQN (:class:`sumo_rl_drive.algos.IQN` defaults; thesis m, m', m̃ are N, N', K)."""
+
+    n_quantiles: PositiveInt = Field(
+        default=64, description="fractions τ sampled for the current quantiles (thesis m)"
+    )
+    n_target_quantiles: PositiveInt = Field(
+        default=64, description="fractions τ' sampled for the target quantiles (thesis m')"
+    )
+    n_action_quantiles: PositiveInt = Field(
+        default=32, description="fractions averaged to act and pick the target action (m̃)"
+    )
+    n_cos: PositiveInt = Field(default=64, description="cosines of the fraction embedding")
+    double_q: bool = Field(
+        default=True, description="pick the target action with the online network"
+    )
+
+
+class _ActorCriticConfig(OffPolicyConfig):
+    """DDPG, TD3, SAC, TQC: continuous actions, Polyak-averaged targets every update."""
+
+    ACTION_TYPE: ClassVar[ActionType] = "continuous"
+
+    batch_size: PositiveInt = Field(default=256, description="mini-batch size [transitions]")
+    tau: float = Field(
+        default=0.005, gt=0.0, le=1.0, description="Polyak coefficient of target updates"
+    )
+    train_freq: PositiveInt = Field(
+        default=1, description="environment steps between training phases"
+    )
+
+
+class DDPGConfig(_ActorCriticConfig):
+    """DDPG (``stable_baselines3.DDPG`` defaults, except that no noise means none)."""
+
+    POLICIES: ClassVar[tuple[str, ...]] = (*_VALUE_POLICIES, "SharedExtractorTD3Policy")
+
+    learning_rate: PositiveFloat = Field(default=1e-3, description="Adam step size")
+    action_noise: ActionNoise | None = Field(
+        default=None, description="exploration noise on the actor's action (none: no noise)"
+    )
+
+    def algorithm_kwargs(self, env: GymEnv) -> dict[str, Any]:
+        """Constructor arguments; the noise is sized to the env's action space."""
+        kwargs = super().algorithm_kwargs(env)
+        if self.action_noise is not None:
+            kwargs["action_noise"] = self.action_noise.build(gym.spaces.flatdim(env.action_space))
+        return kwargs
+
+
+class TD3Config(DDPGConfig):
+    """TD3 (``stable_baselines3.TD3`` defaults)."""
+
+    policy_delay: PositiveInt = Field(
+        default=2, description="critic updates per actor and target update"
+    )
+    target_policy_noise: float = Field(
+        default=0.2, ge=0.0, description="σ of the target-policy smoothing noise [action units]"
+    )
+    target_noise_clip: float = Field(
+        default=0.5, ge=0.0, description="clip c of the smoothing noise [action units]"
+    )
+
+
+class SACConfig(_ActorCriticConfig):
+    """SAC (``stable_baselines3.SAC`` defaults)."""
+
+    POLICIES: ClassVar[tuple[str, ...]] = (*_VALUE_POLICIES, "SharedExtractorSACPolicy")
+
+    learning_rate: PositiveFloat = Field(default=3e-4, description="Adam step size")
+    ent_coef: str | float = Field(
+        default="auto",
+        description="entropy temperature α: a number, 'auto' (learnt) or 'auto_<initial α>'",
+    )
+    target_update_interval: PositiveInt = Field(
+        default=1, description="gradient updates between target updates (thesis C)"
+    )
+    target_entropy: str | float = Field(
+        default="auto", description="target entropy of the learnt α: a number or 'auto' = -dim A"
+    )
+
+    @field_validator("ent_coef")
+    @classmethod
+    def _check_ent_coef(cls, value: str | float) -> str | float:
+        if isinstance(value, str):
+            initial = value.removeprefix("auto_")
+            valid = value == "auto" or (initial != value and _is_positive_float(initial))
+        else:
+            valid = value > 0.0
+        if not valid:
+            raise ValueError("must be a positive number, 'auto' or 'auto_<positive number>'")
+        return value
+
+    @field_validator("target_entropy")
+    @classmethod
+    def _check_target_entropy(cls, value: str | float) -> str | float:
+        if isinstance(value, str) and value != "auto":
+            raise ValueError("must be a number or 'auto'")
+        return value
+
+
+class TQCConfig(SACConfig):
+    """TQC (``sb3_contrib.TQC`` defaults; quantiles and critics are policy arguments)."""
+
+    POLICIES: ClassVar[tuple[str, ...]] = (*_VALUE_POLICIES, "SharedExtractorTQCPolicy")
+
+    policy_kwargs: TQCPolicyKwargs = Field(description="networks, extractor, quantiles, critics")
+    top_quantiles_to_drop_per_net: NonNegativeInt = Field(
+        default=2, description="largest target atoms dropped per critic (thesis d)"
+    )
+
+    @model_validator(mode="after")
+    def _check_drop(self) -> TQCConfig:
+        if self.top_quantiles_to_drop_per_net >= self.policy_kwargs.n_quantiles:
+            raise ValueError(
+                "top_quantiles_to_drop_per_net must be smaller than policy_kwargs.n_quantiles"
+            )
+        return self
+
+
+def _is_positive_float(text: str) -> bool:
+    try:
+        return float(text) > 0.0
+    except ValueError:
+        return False
+
+
+@dataclass(frozen=True)
+class AlgorithmSpec:
+    """An algorithm name's class and the model of its hyperparameter files."""
+
+    cls: type[OffPolicyAlgorithm]
+    config: type[OffPolicyConfig]
+
+    @property
+    def action_type(self) -> ActionType:
+        """The action type of the envs this algorithm learns on."""
+        return self.config.ACTION_TYPE
+
+
+ALGORITHM_SPECS: dict[str, AlgorithmSpec] = {
+    "dqn": AlgorithmSpec(DQN, DQNConfig),
+    "double_dqn": AlgorithmSpec(DoubleDQN, DQNConfig),
+    "qrdqn": AlgorithmSpec(QRDQN, QRDQNConfig),
+    "iqn": AlgorithmSpec(IQN, IQNConfig),
+    "ddpg": AlgorithmSpec(DDPG, DDPGConfig),
+    "td3": AlgorithmSpec(TD3, TD3Config),
+    "sac": AlgorithmSpec(SAC, SACConfig),
+    "tqc": AlgorithmSpec(TQC, TQCConfig),
+}
+"""The eight algorithms by the name used in file names (``train/<task>/<name>.yaml``)."""
+
+ALGORITHM_NAMES: tuple[str, ...] = tuple(ALGORITHM_SPECS)
+
+
+def _check_names(task: str, algo: str) -> AlgorithmSpec:
+    if task not in ENVS:
+        raise HyperparameterError(f"unknown task {task!r}; known tasks: {', '.join(TASKS)}")
+    if algo not in ALGORITHM_SPECS:
+        raise HyperparameterError(
+            f"unknown algorithm {algo!r}; known algorithms: {', '.join(ALGORITHM_NAMES)}"
+        )
+    return ALGORITHM_SPECS[algo]
+
+
+def hyperparameter_path(task: str, algo: str, root: str | os.PathLike[str] | None = None) -> Path:
+    """The file of a (task, algorithm) pair: ``<root>/<task>/<algo>.yaml``."""
+    _check_names(task, algo)
+    return (Path(root) if root is not None else train_dir()) / task / f"{algo}.yaml"
+
+
+def _known_keys(model: type[BaseModel], loc: tuple[int | str, ...]) -> list[str]:
+    """The keys allowed at ``loc`` (a location inside ``model``), for error messages."""
+    for part in loc:
+        field = model.model_fields.get(str(part))
+        if field is None:
+            return []
+        nested = [
+            arg
+            for arg in (field.annotation, *get_args(field.annotation))
+            if isinstance(arg, type) and issubclass(arg, BaseModel)
+        ]
+        if not nested:
+            return []
+        model = nested[0]
+    return list(model.model_fields)
+
+
+def _validate(config: type[OffPolicyConfig], data: Any, source: str) -> OffPolicyConfig:
+    try:
+        return config.model_validate(data)
+    except ValidationError as exc:
+        problems = []
+        for err in exc.errors():
+            key = ".".join(str(k) for k in err["loc"]) or "(top level)"
+            reason = err["msg"].removeprefix("Value error, ")
+            if err["type"] == "extra_forbidden":
+                known = _known_keys(config, tuple(err["loc"][:-1]))
+                reason = f"unknown key (known keys: {', '.join(known)})"
+            elif err["type"] != "missing" and "input" in err and key != "(top level)":
+                reason = f"{reason} (got {err['input']!r})"
+            problems.append(f"  {key}: {reason}")
+        raise HyperparameterError(
+            f"{source}: invalid {config.__name__}:\n" + "\n".join(problems)
+        ) from None
+
+
+def load_hyperparameters(
+    task: str, algo: str, root: str | os.PathLike[str] | None = None
+) -> OffPolicyConfig:
+    """Load and validate ``<root>/<task>/<algo>.yaml`` (root: :func:`train_dir`).
+
+    Args:
+        task: a task id of ``sumo_rl_drive.envs.ENVS``, e.g. ``"LaneKeeping-v0"``.
+        algo: one of :data:`ALGORITHM_NAMES`, e.g. ``"sac"``.
+        root: the folder holding one sub-folder per task.
+
+    Returns:
+        The algorithm's config model (e.g. :class:`SACConfig`), frozen.
+
+    Raises:
+        HyperparameterError: an unknown task or algorithm (the known ones are listed), a file
+            that is missing (:class:`HyperparameterFileNotFoundError`, with its path), not YAML or
+            not a mapping, or invalid values (the file, each key and why).
+    """
+    spec = _check_names(task, algo)
+    path = hyperparameter_path(task, algo, root)
+    if not path.is_file():
+        raise HyperparameterFileNotFoundError(f"hyperparameter file not found: {path}")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise HyperparameterError(f"{path}: not valid YAML: {exc}") from exc
+    if not isinstance(data, dict):
+        raise HyperparameterError(
+            f"{path}: expected a mapping of hyperparameters, got {type(data).__name__}"
+        )
+    return _validate(spec.config, data, str(path))
+
+
+def with_overrides(config: OffPolicyConfig, overrides: Mapping[str, Any]) -> OffPolicyConfig:
+    """A copy of ``config`` with ``overrides`` applied and validated like file values.
+
+    A dict given for a nested setting (``policy_kwargs``, ``action_noise``) is merged into the
+    current one key by key; any other value replaces the current one (``action_noise=None``
+    turns the noise off).
+    """
+    data = config.model_dump()
+    for key, value in overrides.items():
+        current = data.get(key)
+        if isinstance(value, Mapping) and isinstance(current, dict):
+            data[key] = {**current, **value}
+        else:
+            data[key] = value
+    return _validate(type(config), data, "override")
+
+
+def make_model(
+    task: str,
+    algo: str,
+    env: GymEnv | None = None,
+    seed: int = 0,
+    *,
+    root: str | os.PathLike[str] | None = None,
+    device: str = "auto",
+    verbose: int = 0,
+    tensorboard_log: str | None = None,
+    **overrides: Any,
+) -> OffPolicyAlgorithm:
+    """Build the model of ``algo`` on ``task`` from its hyperparameter file.
+
+    Args:
+        task: a task id, e.g. ``"LaneKeeping-v0"``.
+        algo: one of :data:`ALGORITHM_NAMES`.
+        env: an env or VecEnv to learn on; ``None`` creates
+            ``gymnasium.make("sumo_rl_drive/<task>", action_type=<the file's action_type>)``
+            (close it with ``model.get_env().close()``).
+        seed: seed of the model (networks, exploration, the env's first reset).
+        root: folder of the hyperparameter files (default :func:`train_dir`).
+        device: torch device of the model.
+        verbose: SB3 verbosity.
+        tensorboard_log: TensorBoard folder, or none.
+        **overrides: hyperparameters replacing the file's, validated like them (see
+            :func:`with_overrides`), e.g. ``buffer_size=10_000``.
+
+    Raises:
+        HyperparameterError: as :func:`load_hyperparameters`; an invalid override (reported as
+            ``override``); an env whose action space does not fit the algorithm.
+    """
+    spec = _check_names(task, algo)
+    config = load_hyperparameters(task, algo, root)
+    if overrides:
+        config = with_overrides(config, overrides)
+    if env is None:
+        env = gym.make(f"{NAMESPACE}/{task}", action_type=config.action_type)
+    wants = gym.spaces.Discrete if config.action_type == "discrete" else gym.spaces.Box
+    if not isinstance(env.action_space, wants):
+        raise HyperparameterError(
+            f"{algo} needs a {wants.__name__} action space (action_type "
+            f"{config.action_type!r}), the env has {env.action_space}"
+        )
+    return spec.cls(
+        config.policy_class(),
+        env,
+        seed=seed,
+        device=device,
+        verbose=verbose,
+        tensorboard_log=tensorboard_log,
+        **config.algorithm_kwargs(env),
+    )
+
+
+__all__ = [
+    "ALGORITHM_NAMES",
+    "ALGORITHM_SPECS",
+    "FEATURES_EXTRACTORS",
+    "TASKS",
+    "TRAIN_DIR_ENV",
+    "ActionNoise",
+    "AlgorithmSpec",
+    "DDPGConfig",
+    "DQNConfig",
+    "ExtractorKwargs",
+    "HyperparameterError",
+    "HyperparameterFileNotFoundError",
+    "IQNConfig",
+    "OffPolicyConfig",
+    "PolicyKwargs",
+    "QRDQNConfig",
+    "QRDQNPolicyKwargs",
+    "SACConfig",
+    "TD3Config",
+    "TQCConfig",
+    "TQCPolicyKwargs",
+    "hyperparameter_path",
+    "load_hyperparameters",
+    "make_model",
+    "train_dir",
+    "with_overrides",
+]

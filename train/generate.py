@@ -1,0 +1,226 @@
+"""Write the hyperparameter files ``train/<task>/<algo>.yaml`` (11 tasks × 8 algorithms).
+
+Usage::
+
+    python train/generate.py          # (re)write the 88 files next to this script
+    python train/generate.py --check  # exit 1 if a file differs from what would be written
+
+Values: thesis table 4.1 where it gives one, the project's choices where a value is needed that
+neither the thesis nor the library defaults give sensibly (replay size of the pixel tasks), and
+the library defaults (SB3, sb3-contrib, ours) for every key a file leaves out. Each value written
+carries a comment naming its source. ``tests/test_hyperparams.py`` checks that this script
+reproduces the committed files; see ``docs/algorithms/hyperparameters.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+HERE = Path(__file__).resolve().parent
+T41 = "table 4.1"
+IMAGE_BYTES = 84 * 84  # one uint8 image channel [bytes]
+
+
+@dataclass(frozen=True)
+class Task:
+    """What the files of a task depend on."""
+
+    code: str  # the thesis' column name in table 4.1
+    channels: int  # image channels of the observation (0: vector observation)
+    ddpg_learning_starts: int  # table 4.1, DDPG rows (also TD3)
+    ddpg_learning_starts_note: str
+    action_noise: float  # table 4.1, DDPG rows (also TD3)
+    width: int  # table 4.1, hidden units f_π
+
+    @property
+    def pixels(self) -> bool:
+        """Whether the observation is Dict(image, vector)."""
+        return self.channels > 0
+
+
+_SPANS = "empty cell read as continuing {}"
+TASKS: dict[str, Task] = {
+    "CruiseControl-v0": Task("CC", 0, 10_000, "", 0.1, 256),
+    "AdaptiveCruiseControl-v0": Task("CCA", 0, 10_000, _SPANS.format("CC"), 0.1, 256),
+    "LaneKeeping-v0": Task("LK", 0, 2_000, "", 0.1, 256),
+    "LaneKeepingPixels-v0": Task("LK-PIX", 1, 3_000, "", 0.1, 256),
+    "CombinedControl-v0": Task("CB", 0, 3_000, _SPANS.format("LK-PIX"), 0.15, 256),
+    "CombinedControlPixels-v0": Task("CB-PIX", 1, 3_000, _SPANS.format("LK-PIX"), 0.15, 256),
+    "AdaptiveCombinedControl-v0": Task("CBA", 0, 12_000, "", 0.15, 256),
+    "AdaptiveCombinedControlPixels-v0": Task("CBA-PIX", 3, 18_000, "", 0.15, 256),
+    "ObstacleAvoidance-v0": Task("OA", 1, 18_000, _SPANS.format("CBA-PIX"), 0.15, 256),
+    "Navigation-v0": Task("NAV", 1, 30_000, "", 0.15, 512),
+    "AdaptiveNavigation-v0": Task("NAVA", 3, 30_000, _SPANS.format("NAV"), 0.15, 512),
+}
+"""The eleven tasks (``sumo_rl_drive.envs.ENVS``) with their table 4.1 columns."""
+
+PIXEL_BUFFER_SIZE = 100_000
+"""Replay capacity of the pixel tasks [transitions] (SB3's default 1e6 would need 13-40 GiB)."""
+
+# name -> (title, library class, action_type, family)
+ALGORITHMS: dict[str, tuple[str, str, str, str]] = {
+    "dqn": ("DQN", "stable_baselines3.DQN", "discrete", "value"),
+    "double_dqn": ("Double DQN", "sumo_rl_drive.algos.DoubleDQN", "discrete", "value"),
+    "qrdqn": ("QR-DQN", "sb3_contrib.QRDQN", "discrete", "value"),
+    "iqn": ("IQN", "sumo_rl_drive.algos.IQN", "discrete", "value"),
+    "ddpg": ("DDPG", "stable_baselines3.DDPG", "continuous", "ddpg"),
+    "td3": ("TD3", "stable_baselines3.TD3", "continuous", "ddpg"),
+    "sac": ("SAC", "stable_baselines3.SAC", "continuous", "sac"),
+    "tqc": ("TQC", "sb3_contrib.TQC", "continuous", "sac"),
+}
+"""The eight algorithms by file name."""
+
+SHARED_POLICY = {
+    "ddpg": "SharedExtractorTD3Policy",
+    "td3": "SharedExtractorTD3Policy",
+    "sac": "SharedExtractorSACPolicy",
+    "tqc": "SharedExtractorTQCPolicy",
+}
+
+Entry = tuple[str, Any, str]  # (key, value, source comment); a list value = nested mapping
+
+
+def entries(task_id: str, algo: str) -> list[Entry]:
+    """The keys of ``train/<task_id>/<algo>.yaml`` in file order, each with its source."""
+    task = TASKS[task_id]
+    _, _, action_type, family = ALGORITHMS[algo]
+    out: list[Entry] = [("action_type", action_type, "")]
+    if not task.pixels:
+        out.append(("policy", "MlpPolicy", ""))
+    elif action_type == "discrete":
+        out.append(("policy", "MultiInputPolicy", "Dict(image, vector) observations"))
+    else:
+        out.append(
+            ("policy", SHARED_POLICY[algo], "thesis 2.12.2: one extractor, trained by the critic")
+        )
+    if task.pixels:
+        gib = PIXEL_BUFFER_SIZE * 2 * task.channels * IMAGE_BYTES / 2**30
+        out.append(
+            (
+                "buffer_size",
+                PIXEL_BUFFER_SIZE,
+                f"project: obs + next obs of {task.channels}x84x84 uint8 = {gib:.1f} GiB",
+            )
+        )
+    if family == "ddpg":
+        # TD3 is DDPG plus three changes (thesis 2.7): it takes the DDPG rows too.
+        src = f"{T41}, {task.code}" if algo == "ddpg" else f"{T41} (DDPG rows), {task.code}"
+        note = task.ddpg_learning_starts_note
+        starts_src = src + (f"; {note}" if note else "")
+        out.append(("learning_starts", task.ddpg_learning_starts, starts_src))
+        out.append(
+            (
+                "action_noise",
+                [
+                    ("type", "normal", "thesis 2.5: ε ~ N(0, σ)"),
+                    ("sigma", task.action_noise, src),
+                ],
+                "",
+            )
+        )
+    if algo == "td3":
+        out += [
+            ("policy_delay", 2, f"{T41} (= SB3 default)"),
+            ("target_policy_noise", 0.2, f"{T41} (= SB3 default)"),
+            ("target_noise_clip", 0.5, f"{T41} (= SB3 default)"),
+        ]
+    if family == "sac":
+        out += [
+            ("batch_size", 256, f"{T41} (= SB3 default)"),
+            ("tau", 0.005, f"{T41} (= SB3 default)"),
+            ("target_update_interval", 1, f"{T41}: target update C = 1 (= SB3 default)"),
+            ("target_entropy", "auto", f"{T41}: -dim A (SB3 'auto')"),
+        ]
+    if algo == "tqc":
+        out.append(("top_quantiles_to_drop_per_net", 2, f"{T41}: d (= sb3-contrib default)"))
+    if algo == "iqn":
+        out += [
+            ("n_quantiles", 64, f"{T41}: m"),
+            ("n_target_quantiles", 64, f"{T41}: m'"),
+            ("n_action_quantiles", 32, f"{T41}: m~"),
+        ]
+    width_note = f"{T41}: 2 hidden layers of {task.width} units (f_π, used for every network)"
+    policy_kwargs: list[Entry] = [("net_arch", [task.width, task.width], width_note)]
+    if task.pixels:
+        policy_kwargs.append(
+            ("features_extractor_class", "ImageVectorExtractor", "thesis 2.12.3: CNN + vector")
+        )
+    if algo == "tqc":
+        policy_kwargs += [
+            ("n_critics", 2, f"{T41}: n (= sb3-contrib default)"),
+            ("n_quantiles", 25, f"{T41}: m (= sb3-contrib default)"),
+        ]
+    out.append(("policy_kwargs", policy_kwargs, ""))
+    return out
+
+
+def _scalar(value: Any) -> str:
+    """A value in YAML flow style, as PyYAML reads it back (e.g. floats never as ``1e-4``)."""
+    text = yaml.safe_dump(value, default_flow_style=True, width=1000).strip()
+    return text.removesuffix("\n...").strip()
+
+
+def _lines(items: list[Entry], indent: str) -> list[str]:
+    lines = []
+    for key, value, source in items:
+        if isinstance(value, list) and value and isinstance(value[0], tuple):
+            lines.append(f"{indent}{key}:" + (f"  # {source}" if source else ""))
+            lines += _lines(value, indent + "  ")
+        else:
+            lines.append(f"{indent}{key}: {_scalar(value)}" + (f"  # {source}" if source else ""))
+    return lines
+
+
+def render(task_id: str, algo: str) -> str:
+    """The text of ``train/<task_id>/<algo>.yaml``."""
+    title, cls, action_type, _ = ALGORITHMS[algo]
+    control = "relative control" if action_type == "discrete" else "absolute control"
+    header = [
+        f"# {title} on {task_id} ({TASKS[task_id].code}, {control}).",
+        "# Generated by train/generate.py: edit the script and rerun it, not this file.",
+        f"# Keys left out take the defaults of {cls}.",
+        "# Sources and layout: docs/algorithms/hyperparameters.md.",
+    ]
+    return "\n".join(header + _lines(entries(task_id, algo), "")) + "\n"
+
+
+def render_all() -> dict[Path, str]:
+    """Every file's path (relative to ``train/``) and text."""
+    return {
+        Path(task_id) / f"{algo}.yaml": render(task_id, algo)
+        for task_id in TASKS
+        for algo in ALGORITHMS
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Write the files, or with ``--check`` report those that differ."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="only compare, write nothing")
+    parser.add_argument("--out", type=Path, default=HERE, help="folder to write (default: here)")
+    args = parser.parse_args(argv)
+    stale = []
+    for rel, text in render_all().items():
+        path = args.out / rel
+        if path.is_file() and path.read_text() == text:
+            continue
+        stale.append(path)
+        if not args.check:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(text)
+    verb = "differ" if args.check else "written"
+    print(f"{len(stale)} of {len(render_all())} files {verb}")
+    if args.check:
+        for path in stale:
+            print(f"  {path}")
+    return 1 if args.check and stale else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
