@@ -72,8 +72,12 @@ def run_episodes(
 
 
 def evaluate_model(model: Any, task: str, seeds: Sequence[int] = EVAL_SEEDS) -> EvalResult:
-    """Deterministic policy of an SB3 model on fixed-seed episodes."""
-    env = gym.make(env_id(task))
+    """Deterministic policy of an SB3 model on fixed-seed episodes (a model with a discrete
+    action space is evaluated on the task's discrete, relative-control variant)."""
+    from gymnasium import spaces
+
+    discrete = isinstance(model.action_space, spaces.Discrete)
+    env = gym.make(env_id(task), action_type="discrete" if discrete else "continuous")
     try:
         return run_episodes(env, lambda obs: model.predict(obs, deterministic=True)[0], seeds)
     finally:
