@@ -215,12 +215,12 @@ def _libsumo_floor(network: str, steps: int, lane: str, traffic: TrafficConfig) 
         api = e.api
         x, y = api.vehicle.getPosition("floor")
         angle = api.vehicle.getAngle("floor")
+        dx = 0.1 * math.sin(math.radians(angle))  # to and fro by 0.1 m: never "waiting"
+        dy = 0.1 * math.cos(math.radians(angle))
         t = time.perf_counter()
         for i in range(steps):
-            d = 0.5 * i / steps
-            api.vehicle.moveToXY(
-                "floor", "", -1, x + d * math.sin(math.radians(angle)), y, angle, 2, 5.0
-            )
+            k = i % 2
+            api.vehicle.moveToXY("floor", "", -1, x + k * dx, y + k * dy, angle, 2, 5.0)
             api.simulationStep()
         return 1e6 * (time.perf_counter() - t) / steps
 

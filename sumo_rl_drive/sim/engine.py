@@ -268,7 +268,10 @@ class SumoEngine:
             radius: neighbours within this distance [m] are reported.
         """
         veh = self.api.vehicle
+        known = set(veh.getIDList())
         for m in moves:
+            if m.vid not in known:
+                self._revive_ego(m)
             veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
         report = self.step()
         hits: dict[str, list[tuple[str, str]]] = {}
@@ -293,6 +296,19 @@ class SumoEngine:
                 sumo_collisions=tuple(hits.get(vid, ())),
             )
         return EgoStep(report, out)
+
+    def _revive_ego(self, m: EgoMove) -> None:
+        """Put back an ego twin SUMO removed (a jam teleport after ``time_to_teleport`` of
+        standing, for instance); the following moveToXY inserts it where the ego is."""
+        veh = self.api.vehicle
+        edge = m.edge or next(iter(self.topology.edges))
+        rid = f"route.{m.vid}.revived{self.counters.steps}"
+        self.api.route.add(rid, [edge])
+        veh.add(m.vid, rid, typeID=EGO_TYPE, depart="now")
+        veh.setSpeedMode(m.vid, 0)
+        veh.setLaneChangeMode(m.vid, 0)
+        self.counters.extra["ego_revivals"] = self.counters.extra.get("ego_revivals", 0) + 1
+        self.neighbours = NeighbourQuery(self.api)  # its subscription went with it
 
     def _extend_ego_route(self, vid: str) -> None:
         """Keep the road ahead in the ego twin's SUMO route (SUMO looks for leaders along the

@@ -269,7 +269,7 @@ def test_navigation_needs_junctions(tmp_path: Path) -> None:
 def test_spawn_option() -> None:
     env = gym.make("sumo_rl_drive/LaneKeeping-v0").unwrapped
     env.reset(seed=0, options={"spawn": 3})
-    lane, s = env.spawns[3]
+    lane, _ = env.spawns[3]
     assert env.ego.last_lane == lane
     with pytest.raises(ValueError, match=r"options\['spawn'\] = 9 is not a spawn point index"):
         env.reset(seed=0, options={"spawn": 9})

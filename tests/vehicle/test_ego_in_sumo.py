@@ -69,3 +69,15 @@ def test_traffic_overtakes_a_slow_ego(straight: tuple[SumoSession, EgoVehicle]) 
     fast_pos = s.call("vehicle", "getLanePosition", "fast")
     ego_pos = s.call("vehicle", "getLanePosition", "ego")
     assert fast_pos > ego_pos + 20.0  # it changed lanes and passed
+
+
+def test_a_removed_twin_is_put_back(straight: tuple[SumoSession, EgoVehicle]) -> None:
+    s, ego = straight
+    _step(s, ego)
+    s.call("vehicle", "remove", "ego")  # as SUMO does after a jam teleport
+    _step(s, ego, throttle=0.2)
+    assert "ego" in s.engine.vehicle_ids()
+    assert s.engine.counters.extra["ego_revivals"] == 1
+    sx, sy = s.call("vehicle", "getPosition", "ego")
+    box = ego.footprint()
+    assert abs(sx - (box.x + box.length / 2)) < 1e-6 and abs(sy - box.y) < 1e-6
