@@ -88,6 +88,11 @@ class ActionSpec:
             return [
                 min(max(cur[c] + d, -1.0), 1.0) for c, d in zip(self.channels, inc, strict=True)
             ]
+        n = len(self.channels)
+        if type(action) is np.ndarray and action.shape == (n,) and action.dtype.kind == "f":
+            values = action.tolist()  # the common case: a float array of the right shape
+            if all(-1.0 - 1e-6 <= v <= 1.0 + 1e-6 for v in values):  # False for NaN too
+                return [min(max(v, -1.0), 1.0) for v in values]
         try:
             arr = np.asarray(action, dtype=np.float64).reshape(-1)
         except (TypeError, ValueError):

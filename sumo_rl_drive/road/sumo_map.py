@@ -220,9 +220,10 @@ class SumoRoadMap(RoadMap):
 
     def _level_ok(
         self, seg: NDArray[np.int64], t: FloatArray, z: float | None, cell: int = -1
-    ) -> NDArray[np.bool_]:
+    ) -> NDArray[np.bool_] | None:
+        """Which candidate segments lie on the level of ``z``; None when all do."""
         if z is None or (cell in self._flat_cells and abs(z) < LEVEL_TOLERANCE - 0.5):
-            return np.ones(len(seg), dtype=bool)
+            return None
         frac = t / self._len[seg]
         zs = self._p0[seg, 2] + frac * (self._p1[seg, 2] - self._p0[seg, 2])
         return np.abs(zs - z) < LEVEL_TOLERANCE
@@ -244,7 +245,10 @@ class SumoRoadMap(RoadMap):
         t, lateral, dist = self._project(seg, x, y)
         ok = self._level_ok(seg, t, z, cell)
         if yaw is not None:
-            ok &= np.cos(self._yaw[seg] - yaw) > 0.0
+            ahead = np.cos(self._yaw[seg] - yaw) > 0.0
+            ok = ahead if ok is None else ok & ahead
+        if ok is None:
+            ok = np.ones(len(seg), dtype=bool)
         if not ok.any():
             return None
         score = np.where(ok, dist, np.inf)
@@ -378,7 +382,9 @@ class SumoRoadMap(RoadMap):
             if len(seg):
                 t, _, dist = self._project(seg, float(x), float(y))
                 inside = dist <= self._seg_width[seg] / 2 + ON_ROAD_TOLERANCE
-                inside &= self._level_ok(seg, t, z, cell)
+                level = self._level_ok(seg, t, z, cell)
+                if level is not None:
+                    inside &= level
                 if inside.any():
                     out[i] = True
                     continue

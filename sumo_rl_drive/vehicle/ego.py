@@ -30,6 +30,7 @@ class EgoVehicle:
         self.pose: LanePose | None = None
         self.z = 0.0  # height of the road under the ego [m]
         self.last_lane: str | None = None  # last lane that was not inside a junction
+        self._box: Box2D | None = None  # footprint of the current state (cached per step)
 
     # ------------------------------------------------------------------ placement
     def place(self, lane_id: str, s: float, speed: float = 0.0) -> VehicleState:
@@ -40,6 +41,7 @@ class EgoVehicle:
         yaw = math.atan2(ya - y, xa - x)
         off = self.params.cog_to_body_centre  # CoG = body centre - off along the heading
         state = self.dynamics.reset(x - off * math.cos(yaw), y - off * math.sin(yaw), yaw, speed)
+        self._box = None
         self.z = z
         self.pose = None
         self.last_lane = None if lane.internal else lane_id
@@ -56,10 +58,14 @@ class EgoVehicle:
     # ------------------------------------------------------------------ per step
     def drive(self, throttle: float, steer: float, dt: float = 0.1) -> VehicleState:
         """Integrate the dynamics for ``dt`` [s] under the unified throttle and steering."""
+        self._box = None
         return self.dynamics.step(throttle, steer, dt)
 
     def footprint(self) -> Box2D:
-        return self.dynamics.footprint()
+        """The body box at the current state [m, rad]."""
+        if self._box is None:
+            self._box = self.dynamics.footprint()
+        return self._box
 
     def locate(self) -> LanePose | None:
         """Match the body centre to a lane (direction of travel and level respected)."""
