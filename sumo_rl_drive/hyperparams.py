@@ -26,7 +26,6 @@ from typing import Any, ClassVar, Literal, get_args
 
 import gymnasium as gym
 import numpy as np
-import yaml
 from pydantic import (
     BaseModel,
     ConfigDict,
@@ -47,6 +46,7 @@ from stable_baselines3.common.type_aliases import GymEnv
 
 from sumo_rl_drive.algos import SHARED_EXTRACTOR_POLICIES, DoubleDQN, ImageVectorExtractor
 from sumo_rl_drive.algos.iqn import IQN
+from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs import ENVS, NAMESPACE
 
 ActionType = Literal["discrete", "continuous"]
@@ -566,16 +566,13 @@ def load_hyperparameters(
     """
     spec = _check_names(task, algo)
     path = hyperparameter_path(task, algo, root)
-    if not path.is_file():
-        raise HyperparameterFileNotFoundError(f"hyperparameter file not found: {path}")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise HyperparameterError(f"{path}: not valid YAML: {exc}") from exc
-    if not isinstance(data, dict):
-        raise HyperparameterError(
-            f"{path}: expected a mapping of hyperparameters, got {type(data).__name__}"
-        )
+    data = read_mapping(
+        path,
+        HyperparameterError,
+        "hyperparameter",
+        "hyperparameters",
+        missing=HyperparameterFileNotFoundError,
+    )
     return _validate(spec.config, data, str(path))
 
 

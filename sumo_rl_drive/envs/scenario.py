@@ -6,9 +6,9 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import yaml
 from pydantic import ValidationError
 
+from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs.config import TaskConfig
 
 
@@ -36,14 +36,7 @@ def load_scenario(path: str | os.PathLike[str]) -> TaskConfig:
         ScenarioError: naming the file, and for invalid content each offending key and why.
     """
     p = Path(path)
-    if not p.is_file():
-        raise ScenarioError(f"scenario file not found: {p}")
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"{p}: not valid YAML: {exc}") from exc
-    if not isinstance(data, dict):
-        raise ScenarioError(f"{p}: expected a mapping of settings, got {type(data).__name__}")
+    data = read_mapping(p, ScenarioError, "scenario", "settings")
     try:
         return TaskConfig.model_validate(data)
     except ValidationError as exc:
