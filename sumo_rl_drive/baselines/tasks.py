@@ -234,13 +234,16 @@ class NavigationBaseline(_Base):
         return [], None
 
     @staticmethod
-    def _junction_busy(e: Any, approach: float = 15.0, radius: float = 14.0) -> float | None:
-        """When approaching a junction that another vehicle is in or about to enter: the
-        distance to the end of the lane [m] (where to wait); else None."""
-        pose, lane = e.ego.pose, e.ego.pose.lane if e.ego.pose else None
-        if pose is None or lane is None or e.road.lane(lane).internal:
+    def _junction_busy(
+        e: Any, approach: float = 15.0, inside: float = 12.0, coming: float = 40.0
+    ) -> float | None:
+        """When approaching a junction that another vehicle is in, or is heading for from
+        within ``coming`` metres: the distance to the end of the lane [m] (where to wait);
+        else None. (No priority rules: the ego gives way to everyone.)"""
+        pose = e.ego.pose
+        if pose is None or e.road.lane(pose.lane).internal:
             return None
-        info = e.road.lane(lane)
+        info = e.road.lane(pose.lane)
         left = info.length - pose.s
         if left > approach or info.next_straight is None:
             return None
@@ -250,9 +253,14 @@ class NavigationBaseline(_Base):
         jx, jy = info.shape[-1, 0], info.shape[-1, 1]
         box = sc.ego
         c, s = math.cos(box.yaw), math.sin(box.yaw)
-        fwd = c * (sc.centres[:, 0] - box.x) + s * (sc.centres[:, 1] - box.y)
-        near = np.hypot(sc.centres[:, 0] - jx, sc.centres[:, 1] - jy) < radius
-        return left if bool((near & (fwd > 0)).any()) else None
+        rel_x = sc.centres[:, 0] - box.x
+        rel_y = sc.centres[:, 1] - box.y
+        behind_in_lane = (c * rel_x + s * rel_y < 0) & (np.abs(-s * rel_x + c * rel_y) < 2.5)
+        to_j = np.stack([jx - sc.centres[:, 0], jy - sc.centres[:, 1]], axis=1)
+        dist = np.linalg.norm(to_j, axis=1)
+        facing = (np.cos(sc.yaws) * to_j[:, 0] + np.sin(sc.yaws) * to_j[:, 1]) > 0.5 * dist
+        busy = ((dist < inside) | (facing & (dist < coming))) & ~behind_in_lane
+        return left if bool(busy.any()) else None
 
     def act(self, env: Any) -> np.ndarray:
         e = _env(env)
