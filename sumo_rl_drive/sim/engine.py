@@ -29,6 +29,7 @@ from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
 from sumo_rl_drive.sim.topology import Topology, road_ahead
 from sumo_rl_drive.sim.traffic import BackgroundTraffic
+from sumo_rl_drive.sim.vtypes import ensure_vtype
 
 EGO_ROUTE_AHEAD = 400.0  # the ego twin's SUMO route reaches at least this far ahead [m]
 
@@ -248,13 +249,8 @@ class SumoEngine:
         traffic sees it, brakes for it and overtakes it.
         """
         lane = self.topology.lane(lane_id)
-        vt = self.api.vehicletype
-        if EGO_TYPE not in vt.getIDList():
-            vt.copy("DEFAULT_VEHTYPE", EGO_TYPE)
-            vt.setColor(EGO_TYPE, (255, 255, 255, 255))
-            vt.setMinGap(EGO_TYPE, 0.0)  # getLeader gaps then start at the front bumper
-        vt.setLength(EGO_TYPE, length)
-        vt.setWidth(EGO_TYPE, width)
+        # minGap 0: getLeader gaps then start at the front bumper
+        ensure_vtype(self.api, EGO_TYPE, length, width, (255, 255, 255, 255), min_gap=0.0)
         self.add_vehicle(vid, [lane.edge], lane.index, pos, speed, vtype=EGO_TYPE, ego=True)
         self.api.vehicle.moveTo(vid, lane_id, pos)
         self.api.vehicle.setSpeedMode(vid, 0)

@@ -8,6 +8,7 @@ import numpy as np
 
 from sumo_rl_drive.sim.config import FrontVehicleConfig
 from sumo_rl_drive.sim.topology import Topology, follow_lane, road_ahead
+from sumo_rl_drive.sim.vtypes import ensure_vtype
 
 FRONT_TYPE = "srd_front"
 ROUTE_HORIZON = 3000.0  # the front vehicle's route reaches this far ahead [m]
@@ -108,15 +109,11 @@ class FrontVehicle:
         return bool(np.hypot(fx - ex, fy - ey) > self.config.max_distance)
 
     def _ensure_type(self) -> None:
-        vt = self.api.vehicletype
-        if FRONT_TYPE not in vt.getIDList():
-            vt.copy("DEFAULT_VEHTYPE", FRONT_TYPE)
-            vt.setColor(FRONT_TYPE, (230, 160, 30, 255))
-        vt.setLength(FRONT_TYPE, self.config.length)
-        vt.setWidth(FRONT_TYPE, self.config.width)
-        vt.setImperfection(FRONT_TYPE, 0.0)
-        vt.setAccel(FRONT_TYPE, 2.6)
-        vt.setDecel(FRONT_TYPE, 4.5)
+        cfg = self.config
+        ensure_vtype(
+            self.api, FRONT_TYPE, cfg.length, cfg.width, (230, 160, 30, 255),
+            imperfection=0.0, accel=2.6, decel=4.5,
+        )  # fmt: skip
 
     def _appear(self) -> bool:
         veh = self.api.vehicle

@@ -9,6 +9,7 @@ import numpy as np
 
 from sumo_rl_drive.sim.config import ObstacleConfig
 from sumo_rl_drive.sim.topology import Topology, follow_lane, road_ahead
+from sumo_rl_drive.sim.vtypes import ensure_vtype
 
 OBSTACLE_TYPE = "srd_obstacle"
 
@@ -135,9 +136,5 @@ class Obstacles:
         self.removed += 1
 
     def _ensure_type(self) -> None:
-        vt = self.api.vehicletype
-        if OBSTACLE_TYPE not in vt.getIDList():
-            vt.copy("DEFAULT_VEHTYPE", OBSTACLE_TYPE)
-            vt.setColor(OBSTACLE_TYPE, (200, 30, 30, 255))
-        vt.setLength(OBSTACLE_TYPE, self.config.length)
-        vt.setWidth(OBSTACLE_TYPE, self.config.width)
+        cfg = self.config
+        ensure_vtype(self.api, OBSTACLE_TYPE, cfg.length, cfg.width, (200, 30, 30, 255))

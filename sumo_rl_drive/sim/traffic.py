@@ -9,6 +9,7 @@ import numpy as np
 
 from sumo_rl_drive.sim.config import TrafficConfig
 from sumo_rl_drive.sim.topology import Topology
+from sumo_rl_drive.sim.vtypes import ensure_vtype
 
 BACKGROUND_TYPE = "srd_background"
 PREFIX = "bg."
@@ -101,13 +102,11 @@ class BackgroundTraffic:
     def _ensure_type(self) -> None:
         if self._type_ready:
             return
-        vt = self.api.vehicletype
-        if BACKGROUND_TYPE not in vt.getIDList():
-            vt.copy("DEFAULT_VEHTYPE", BACKGROUND_TYPE)
-        vt.setLength(BACKGROUND_TYPE, self.config.length)
-        vt.setWidth(BACKGROUND_TYPE, self.config.width)
-        vt.setImperfection(BACKGROUND_TYPE, self.config.sigma)
-        vt.setColor(BACKGROUND_TYPE, (40, 120, 220, 255))
+        cfg = self.config
+        ensure_vtype(
+            self.api, BACKGROUND_TYPE, cfg.length, cfg.width, (40, 120, 220, 255),
+            imperfection=cfg.sigma,
+        )  # fmt: skip
         self._type_ready = True
 
     def _ego_positions(self) -> np.ndarray:

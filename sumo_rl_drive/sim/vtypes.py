@@ -1,0 +1,36 @@
+"""SUMO vehicle types of our own road users (ego twins, background traffic, front vehicles,
+obstacles), copied from SUMO's default car and set up in one place."""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+def ensure_vtype(
+    api: Any,
+    type_id: str,
+    length: float,
+    width: float,
+    color: tuple[int, int, int, int],
+    min_gap: float | None = None,
+    imperfection: float | None = None,
+    accel: float | None = None,
+    decel: float | None = None,
+) -> None:
+    """Create ``type_id`` (a copy of ``DEFAULT_VEHTYPE``) if the simulation lacks it and set
+    its length and width [m], colour (RGBA) and the given car-following settings: minimum gap
+    [m], driver imperfection sigma [-], acceleration and deceleration [m/s²]."""
+    vt = api.vehicletype
+    if type_id not in vt.getIDList():
+        vt.copy("DEFAULT_VEHTYPE", type_id)
+    vt.setLength(type_id, length)
+    vt.setWidth(type_id, width)
+    vt.setColor(type_id, color)
+    for setter, value in (
+        (vt.setMinGap, min_gap),
+        (vt.setImperfection, imperfection),
+        (vt.setAccel, accel),
+        (vt.setDecel, decel),
+    ):
+        if value is not None:
+            setter(type_id, value)
