@@ -264,11 +264,14 @@ class SumoEngine:
             radius: neighbours within this distance [m] are reported.
         """
         veh = self.api.vehicle
-        known = set(veh.getIDList())
         for m in moves:
-            if m.vid not in known:
-                self._revive_ego(m)
-            veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
+            try:
+                veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
+            except self.api.TraCIException:
+                if m.vid in veh.getIDList():
+                    raise
+                self._revive_ego(m)  # SUMO removed the twin: put it back, then move it
+                veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
         report = self.step()
         hits: dict[str, list[tuple[str, str]]] = {}
         for collider, victim, kind in report.collisions:
