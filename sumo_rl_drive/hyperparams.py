@@ -144,6 +144,24 @@ class QRDQNPolicyKwargs(PolicyKwargs):
     )
 
 
+class IQNPolicyKwargs(PolicyKwargs):
+    """``policy_kwargs`` of IQN."""
+
+    state_net_arch: tuple[PositiveInt, ...] = Field(
+        default=(),
+        description=(
+            "hidden widths of a ReLU MLP between the features extractor and the product with the "
+            "cosine embedding (the state embedding psi) [units per layer]; empty: the extractor's "
+            "output itself"
+        ),
+    )
+
+    def to_sb3(self) -> dict[str, Any]:
+        out = super().to_sb3()
+        out["state_net_arch"] = list(self.state_net_arch)
+        return out
+
+
 class TQCPolicyKwargs(PolicyKwargs):
     """``policy_kwargs`` of TQC."""
 
@@ -351,6 +369,7 @@ class IQNConfig(_QuantileConfig):
     n_action_quantiles: PositiveInt = Field(
         default=32, description="fractions averaged to act and pick the target action (m̃)"
     )
+    policy_kwargs: IQNPolicyKwargs = Field(description="network, extractor, state embedding")
     n_cos: PositiveInt = Field(default=64, description="cosines of the fraction embedding")
     double_q: bool = Field(
         default=True, description="pick the target action with the online network"

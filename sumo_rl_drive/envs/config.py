@@ -141,6 +141,15 @@ class TaskConfig(_Frozen):
     neighbour_radius: float = Field(default=60.0, gt=0.0, description="neighbours within [m]")
     view: ViewConfig = Field(default=DEFAULT_VIEW, description="top-down observation view")
 
+    @property
+    def solo(self) -> bool:
+        """Whether the ego drives alone: no background traffic, front vehicle or obstacles.
+
+        Then nothing in SUMO could see the ego, so it gets no SUMO twin (see
+        :meth:`~sumo_rl_drive.sim.engine.SumoEngine.add_ego`, ``twin=False``).
+        """
+        return self.traffic.empty and not self.front_vehicle.active and not self.obstacles.active
+
     @model_validator(mode="after")
     def _ok(self) -> TaskConfig:
         if self.throttle is not None and "throttle" in self.controls:

@@ -118,7 +118,10 @@ class DrivingEnv(gym.Env[Any, Any]):
         self._remember_road_end(lane, s)
         front_lane, front_s = self.ego.front_position()
         p = self.ego.params
-        engine.add_ego(EGO, front_lane, front_s, self.config.spawn.speed / 3.6, p.length, p.width)
+        engine.add_ego(
+            EGO, front_lane, front_s, self.config.spawn.speed / 3.6, p.length, p.width,
+            twin=not self.config.solo,
+        )  # fmt: skip
         engine.start_controllers()
         engine.populate_traffic()
         cfg = self.config

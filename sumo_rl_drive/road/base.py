@@ -161,6 +161,34 @@ class RoadMap(ABC):
         """Height of the lane centre at ``s`` [m] (0 for flat maps)."""
         return 0.0
 
+    def cross_section(self, lane_id: str) -> tuple[float, float] | None:
+        """Lateral extent of the whole road at ``lane_id``, relative to that lane's centre line
+        (positive to the left): (right edge, left edge) [m], from the widths of the lanes side
+        by side; None for a lane inside a junction. Cached per lane."""
+        cache: dict[str, tuple[float, float] | None] | None = getattr(self, "_sections", None)
+        if cache is None:
+            cache = {}
+            self._sections = cache
+        if lane_id in cache:
+            return cache[lane_id]
+        lane = self.lane(lane_id)
+        section: tuple[float, float] | None = None
+        if not lane.internal:
+            right, left = -0.5 * lane.width, 0.5 * lane.width
+            other = lane.right
+            while other is not None:
+                o = self.lane(other)
+                right -= o.width
+                other = o.right
+            other = lane.left
+            while other is not None:
+                o = self.lane(other)
+                left += o.width
+                other = o.left
+            section = (right, left)
+        cache[lane_id] = section
+        return section
+
     @abstractmethod
     def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
         """For (N, 2) points [m]: whether each lies on the drivable area (lanes, junctions)."""
@@ -181,13 +209,27 @@ class RoadMap(ABC):
         With the centre's lane ``pose``, a body that lies within that lane is accepted without a
         map query (the common case); otherwise each corner is checked with :meth:`on_road`.
         """
+        hl, hw = 0.5 * length, 0.5 * width
         if pose is not None:
             rel = yaw - pose.lane_yaw
-            extent = 0.5 * length * abs(math.sin(rel)) + 0.5 * width * abs(math.cos(rel))
+            sr, cr = abs(math.sin(rel)), abs(math.cos(rel))
+            extent = hl * sr + hw * cr  # lateral half-extent of the body [m]
             if abs(pose.offset) + extent <= pose.width / 2:
                 return True
+            # within the road's cross-section (all lanes of the road, side by side), away from
+            # the lane's ends; on a curve the lane edge deviates from the body's straight sides
+            # by about reach^2 * curvature / 2, kept as a margin twice that
+            section = self.cross_section(pose.lane)
+            if section is not None:
+                reach = hl * cr + hw * sr  # longitudinal half-extent [m]
+                if reach <= pose.s <= self.lane(pose.lane).length - reach:
+                    margin = reach * reach * abs(self.curvature(pose.lane, pose.s))
+                    right, left = section
+                    if right + margin <= pose.offset - extent and (
+                        pose.offset + extent <= left - margin
+                    ):
+                        return True
         c, s = math.cos(yaw), math.sin(yaw)
-        hl, hw = 0.5 * length, 0.5 * width
         corners = np.array(
             [
                 (x + c * a - s * b, y + s * a + c * b)

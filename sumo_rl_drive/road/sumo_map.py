@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import cast
@@ -35,6 +36,25 @@ def _wrap(a: NDArray[np.float64] | float) -> NDArray[np.float64] | float:
     return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
 
 
+@dataclass(frozen=True)
+class _CellBlock:
+    """The segments indexed in one grid cell, each quantity in its own contiguous array."""
+
+    seg: NDArray[np.int64]  # segment numbers
+    p0x: FloatArray  # segment start [m]
+    p0y: FloatArray
+    p0z: FloatArray
+    dz: FloatArray  # rise from start to end [m]
+    ux: FloatArray  # unit direction
+    uy: FloatArray
+    length: FloatArray  # [m]
+    yaw: FloatArray  # direction [rad]
+    lane: NDArray[np.int64]  # lane numbers
+    internal: NDArray[np.bool_]  # junction-internal lane
+    reach: FloatArray  # half the lane width plus ON_ROAD_TOLERANCE [m]
+    flat: bool  # every segment of the cell lies at ground level
+
+
 class SumoRoadMap(RoadMap):
     """Lanes of a SUMO network with a grid index over their centre-line segments.
 
@@ -57,6 +77,9 @@ class SumoRoadMap(RoadMap):
         self._flat_lanes = {k for k, v in lanes.items() if np.abs(v.shape[:, 2]).max() == 0.0}
         self._build_segments()
         self._build_grid()
+        self._blocks: dict[int, _CellBlock] = {}
+        self._junctions_f32: list[tuple[NDArray[np.float32], float, float, float, float]] | None
+        self._junctions_f32 = None
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -228,6 +251,30 @@ class SumoRoadMap(RoadMap):
         zs = self._p0[seg, 2] + frac * (self._p1[seg, 2] - self._p0[seg, 2])
         return np.abs(zs - z) < LEVEL_TOLERANCE
 
+    def _block(self, cell: int) -> _CellBlock | None:
+        """The segments of one grid cell as contiguous arrays (built on first use)."""
+        block = self._blocks.get(cell)
+        if block is None:
+            seg = self._grid.get(cell)
+            if seg is None:
+                return None
+            block = self._blocks[cell] = _CellBlock(
+                seg=seg,
+                p0x=self._p0[seg, 0].copy(),
+                p0y=self._p0[seg, 1].copy(),
+                p0z=self._p0[seg, 2].copy(),
+                dz=self._p1[seg, 2] - self._p0[seg, 2],
+                ux=self._u[seg, 0].copy(),
+                uy=self._u[seg, 1].copy(),
+                length=self._len[seg].copy(),
+                yaw=self._yaw[seg].copy(),
+                lane=self._seg_lane[seg].copy(),
+                internal=self._internal[seg].copy(),
+                reach=self._seg_width[seg] / 2 + ON_ROAD_TOLERANCE,
+                flat=cell in self._flat_cells,
+            )
+        return block
+
     def locate(
         self,
         x: float,
@@ -238,31 +285,51 @@ class SumoRoadMap(RoadMap):
     ) -> LanePose | None:
         """See :meth:`RoadMap.locate`. ``prefer``: a lane (e.g. the previous step's) kept, with
         its successors, while the pose is within it; resolves overlapping junction lanes."""
-        cell = self._cell(x, y)
-        seg = self._grid.get(cell, self._empty)
-        if len(seg) == 0:
+        b = self._block(self._cell(x, y))
+        if b is None:
             return None
-        t, lateral, dist = self._project(seg, x, y)
-        ok = self._level_ok(seg, t, z, cell)
+        # the projection of _project, on the cell's contiguous arrays (no fancy indexing)
+        dx = x - b.p0x
+        dy = y - b.p0y
+        t = dx * b.ux + dy * b.uy
+        np.maximum(t, 0.0, out=t)
+        np.minimum(t, b.length, out=t)
+        fx = dx - t * b.ux
+        fy = dy - t * b.uy
+        dist = np.hypot(fx, fy)
+        ok: NDArray[np.bool_] | None = None
+        if z is not None and not (b.flat and abs(z) < LEVEL_TOLERANCE - 0.5):
+            ok = np.abs(b.p0z + (t / b.length) * b.dz - z) < LEVEL_TOLERANCE
         if yaw is not None:
-            ahead = np.cos(self._yaw[seg] - yaw) > 0.0
+            ahead = np.cos(b.yaw - yaw) > 0.0
             ok = ahead if ok is None else ok & ahead
-        if ok is None:
-            ok = np.ones(len(seg), dtype=bool)
-        if not ok.any():
+        score = dist if ok is None else np.where(ok, dist, np.inf)
+        k = int(np.argmin(score))
+        if score[k] == np.inf:
             return None
-        score = np.where(ok, dist, np.inf)
-        if prefer is not None and prefer in self._lane_no and self._internal[seg[np.argmin(score)]]:
+        if prefer is not None and b.internal[k] and prefer in self._lane_no:
             # inside a junction, among lanes about as near as the nearest (overlapping junction
             # lanes), keep the preferred lane or one it leads to; between the parallel lanes of
             # a road the nearest lane always wins
             keep = self._keep[prefer]
-            mine = (self._seg_lane[seg][:, None] == keep[None, :]).any(axis=1)
-            mine &= score <= score.min() + PREFER_SLACK
+            mine = (b.lane[:, None] == keep[None, :]).any(axis=1)
+            mine &= score <= score[k] + PREFER_SLACK
             if mine.any():
-                score = np.where(mine, score, np.inf)
-        k = int(np.argmin(score))
-        return self._pose(seg, k, t, lateral, dist, yaw)
+                k = int(np.argmin(np.where(mine, score, np.inf)))
+        best = int(b.seg[k])
+        ux, uy, fxk, fyk, d = float(b.ux[k]), float(b.uy[k]), float(fx[k]), float(fy[k]), float(dist[k])
+        cross = ux * fyk - uy * fxk
+        lateral = d if cross > 0.0 else (-d if cross < 0.0 else 0.0)
+        lane_yaw = float(b.yaw[k])
+        return LanePose(
+            lane=self._lane_ids[b.lane[k]],
+            s=float(self._s0[best] + t[k]),
+            offset=lateral,
+            heading_error=float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0,
+            lane_yaw=lane_yaw,
+            width=float(self._seg_width[best]),
+            distance=d,
+        )
 
     def project(self, lane_id: str, x: float, y: float, yaw: float | None = None) -> LanePose:
         """The pose relative to one given lane (not the nearest one), clamped to its ends."""
@@ -376,26 +443,31 @@ class SumoRoadMap(RoadMap):
     def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
         pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         out = np.zeros(len(pts), dtype=bool)
-        for i, (x, y) in enumerate(pts):
-            cell = self._cell(float(x), float(y))
-            seg = self._grid.get(cell, self._empty)
-            if len(seg):
-                t, _, dist = self._project(seg, float(x), float(y))
-                inside = dist <= self._seg_width[seg] / 2 + ON_ROAD_TOLERANCE
-                level = self._level_ok(seg, t, z, cell)
+        for i, (x, y) in enumerate(pts.tolist()):
+            cell = self._cell(x, y)
+            b = self._block(cell)
+            if b is not None:
+                t, _, dist = self._project(b.seg, x, y)
+                inside = dist <= b.reach
+                level = self._level_ok(b.seg, t, z, cell)
                 if level is not None:
                     inside &= level
                 if inside.any():
                     out[i] = True
                     continue
-            out[i] = self._in_junction(float(x), float(y))
+            out[i] = self._in_junction(x, y)
         return out
 
     def _in_junction(self, x: float, y: float) -> bool:
         import cv2
 
-        for poly in self.junction_polygons:
-            if cv2.pointPolygonTest(poly.astype(np.float32), (x, y), False) >= 0:
+        if self._junctions_f32 is None:
+            self._junctions_f32 = [
+                (p.astype(np.float32), *p.min(axis=0).tolist(), *p.max(axis=0).tolist())
+                for p in self.junction_polygons
+            ]
+        for poly, x0, y0, x1, y1 in self._junctions_f32:
+            if x0 <= x <= x1 and y0 <= y <= y1 and cv2.pointPolygonTest(poly, (x, y), False) >= 0:
                 return True
         return False
 

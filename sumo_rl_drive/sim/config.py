@@ -66,6 +66,11 @@ class TrafficConfig(_Frozen):
     length: float = Field(default=4.6, gt=0.5, le=20.0, description="vehicle length [m]")
     width: float = Field(default=1.8, gt=0.5, le=3.0, description="vehicle width [m]")
 
+    @property
+    def empty(self) -> bool:
+        """Whether this configuration puts no vehicle on the road."""
+        return self.count == 0 or (self.count is None and self.density == 0.0)
+
     def target_count(self, total_lane_length: float) -> int:
         """Number of vehicles to keep on a network with ``total_lane_length`` [m]."""
         if self.count is not None:
@@ -105,6 +110,11 @@ class FrontVehicleConfig(_Frozen):
     length: float = Field(default=4.6, gt=0.5, le=20.0, description="vehicle length [m]")
     width: float = Field(default=1.8, gt=0.5, le=3.0, description="vehicle width [m]")
 
+    @property
+    def active(self) -> bool:
+        """Whether a front vehicle can ever appear."""
+        return self.start_probability > 0.0 or self.appear_rate > 0.0
+
     @model_validator(mode="after")
     def _ranges(self) -> FrontVehicleConfig:
         for name in ("distance_range", "speed_range", "speed_change_interval", "lifetime_range"):
@@ -128,6 +138,11 @@ class ObstacleConfig(_Frozen):
     )
     length: float = Field(default=4.6, gt=0.1, le=20.0, description="obstacle length [m]")
     width: float = Field(default=1.8, gt=0.1, le=4.0, description="obstacle width [m]")
+
+    @property
+    def active(self) -> bool:
+        """Whether obstacles are ever placed."""
+        return self.rate > 0.0
 
     @model_validator(mode="after")
     def _ranges(self) -> ObstacleConfig:

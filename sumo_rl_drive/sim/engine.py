@@ -21,7 +21,7 @@ from sumo_rl_drive.sim.config import (
 from sumo_rl_drive.sim.egos import EGO_TYPE, EgoMove, EgoReport, EgoStep, StepReport
 from sumo_rl_drive.sim.errors import SumoSessionError, UnknownIdError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
-from sumo_rl_drive.sim.neighbours import NeighbourQuery, Neighbours
+from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
 from sumo_rl_drive.sim.netfile import check_network_file
 from sumo_rl_drive.sim.obstacles import Obstacles
 from sumo_rl_drive.sim.routing import Router
@@ -99,6 +99,7 @@ class SumoEngine:
         self.seeds = EpisodeSeeds(0)
         self.counters = EpisodeCounters()
         self._egos: tuple[str, ...] = ()
+        self._virtual: dict[str, tuple[str, float, float, float, float]] = {}
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
@@ -165,6 +166,7 @@ class SumoEngine:
         self.front = {}
         self.obstacles = {}
         self._egos = ()
+        self._virtual = {}
         self.traffic.configure(self._traffic_config)
         self.traffic.reset(self.seeds.rng("traffic"), ())
 
@@ -184,6 +186,8 @@ class SumoEngine:
     def configure_traffic(self, config: TrafficConfig) -> None:
         """Background traffic from now on (vehicles are added or dropped over the next steps)."""
         self._traffic_config = config
+        if not config.empty:
+            self._refuse_with_virtual_egos("background traffic")
         self.traffic.configure(config)
 
     def populate_traffic(self) -> int:
@@ -209,6 +213,7 @@ class SumoEngine:
         """
         for e in edges:
             self.topology.edge(e)
+        self._refuse_with_virtual_egos(f"vehicle {vid!r}")
         info = self.topology.edge(edges[0])
         if not 0 <= lane < len(info.lanes):
             raise UnknownIdError("lane", f"{edges[0]}_{lane}", self.topology.lanes, "the network")
@@ -241,20 +246,47 @@ class SumoEngine:
         speed: float = 0.0,
         length: float = 4.72,
         width: float = 1.85,
+        twin: bool = True,
     ) -> None:
         """Insert a learning vehicle at ``pos`` [m] on ``lane_id``, driven by our dynamics.
 
         It is inserted at once (no insertion checks), with speed mode 0 and lane changes off:
         SUMO never moves it on its own; :meth:`step_egos` places it each step, and background
         traffic sees it, brakes for it and overtakes it.
+
+        ``twin=False`` adds no SUMO vehicle (a *virtual* ego): for an episode in which nothing
+        in the simulation could see the ego -- no background traffic, front vehicle, obstacles
+        or other ego. :meth:`step_egos` then only advances SUMO for it and reports no
+        neighbours, leader or SUMO collisions; adding vehicles, traffic, a front vehicle or
+        obstacles later in the episode raises :class:`SumoSessionError`.
         """
         lane = self.topology.lane(lane_id)
+        if not twin:
+            self._refuse_with_virtual_egos(f"ego {vid!r}")
+            front = self._front_config.get(vid, FrontVehicleConfig())
+            obstacles = self._obstacle_config.get(vid, ObstacleConfig())
+            if self._egos or not self._traffic_config.empty or front.active or obstacles.active:
+                raise SumoSessionError(
+                    f"ego {vid!r} cannot be virtual (twin=False): other egos, background "
+                    "traffic, a front vehicle or obstacles would have to see it"
+                )
+            self._virtual[vid] = (lane_id, pos, speed, length, width)
+            return
         # minGap 0: getLeader gaps then start at the front bumper
         ensure_vtype(self.api, EGO_TYPE, length, width, (255, 255, 255, 255), min_gap=0.0)
         self.add_vehicle(vid, [lane.edge], lane.index, pos, speed, vtype=EGO_TYPE, ego=True)
         self.api.vehicle.moveTo(vid, lane_id, pos)
         self.api.vehicle.setSpeedMode(vid, 0)
         self.api.vehicle.setLaneChangeMode(vid, 0)
+
+    def _refuse_with_virtual_egos(self, what: str) -> None:
+        if self._virtual:
+            names = ", ".join(repr(v) for v in self._virtual)
+            raise SumoSessionError(
+                f"cannot add {what} this episode: ego {names} has no SUMO twin (added with "
+                "twin=False), so nothing in the simulation would see it; add the ego with "
+                "twin=True"
+            )
 
     def step_egos(self, moves: list[EgoMove], radius: float = 60.0) -> EgoStep:
         """Place every ego (``moveToXY``, keepRoute 2), advance one step, report per ego.
@@ -264,7 +296,10 @@ class SumoEngine:
             radius: neighbours within this distance [m] are reported.
         """
         veh = self.api.vehicle
+        virtual = self._virtual
         for m in moves:
+            if m.vid in virtual:
+                continue
             try:
                 veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
             except self.api.TraCIException:
@@ -280,6 +315,9 @@ class SumoEngine:
         out = {}
         for m in moves:
             vid = m.vid
+            if vid in virtual:
+                out[vid] = EgoReport(vid, NO_NEIGHBOURS, None, 0.0, False, (), ())
+                continue
             self._extend_ego_route(vid)
             leader = veh.getLeader(vid, 150.0) if vid in self._egos else None
             leader_t = (str(leader[0]), float(leader[1])) if leader and leader[0] else None
@@ -328,6 +366,8 @@ class SumoEngine:
         along it; raises for edges that do not connect."""
         for e in edges:
             self.topology.edge(e)
+        if vid in self._virtual:
+            return  # no twin: nothing in SUMO looks for its leaders
         veh = self.api.vehicle
         current = veh.getRoadID(vid)
         if current in edges:
@@ -336,12 +376,16 @@ class SumoEngine:
     def configure_front_vehicle(self, ego: str, config: FrontVehicleConfig) -> None:
         """Front-vehicle behaviour for ``ego`` (applies at once and after later resets)."""
         self._front_config[ego] = config
+        if config.active and ego in self._virtual:
+            self._refuse_with_virtual_egos("a front vehicle")
         if ego in self.front:
             self.front[ego].configure(config)
 
     def configure_obstacles(self, ego: str, config: ObstacleConfig) -> None:
         """Obstacle placement for ``ego`` (applies at once and after later resets)."""
         self._obstacle_config[ego] = config
+        if config.active and ego in self._virtual:
+            self._refuse_with_virtual_egos("obstacles")
         if ego in self.obstacles:
             self.obstacles[ego].configure(config)
 
@@ -391,6 +435,8 @@ class SumoEngine:
 
     def nearby(self, vid: str, radius: float = 100.0) -> Neighbours:
         """Vehicles within ``radius`` [m] of ``vid`` on its level (an overpass separates)."""
+        if vid in self._virtual:
+            return NO_NEIGHBOURS
         return self.neighbours.query(vid, radius)
 
     def call(self, domain: str, function: str, *args: Any) -> Any:

@@ -107,7 +107,8 @@ def _direct(api: Any, vid: str, var: int) -> Any:
 
 
 _EMPTY = np.zeros(0, dtype=float)
-_NONE = Neighbours((), _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, (), ())
+NO_NEIGHBOURS = Neighbours((), _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, (), ())
+_NONE = NO_NEIGHBOURS
 
 
 def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbours:

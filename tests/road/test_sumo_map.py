@@ -148,3 +148,74 @@ def test_unknown_lane(eight: SumoRoadMap) -> None:
 
 def test_locate_off_the_map(eight: SumoRoadMap) -> None:
     assert eight.locate(5000.0, 5000.0) is None
+
+
+def _random_poses(road: SumoRoadMap, n: int, seed: int) -> list[tuple[float, float, float, float]]:
+    """Points scattered around lane centres (x, y [m], yaw [rad], z [m])."""
+    rng = np.random.default_rng(seed)
+    lanes = [la for la in road.lanes.values() if not la.internal]
+    out = []
+    for _ in range(n):
+        lane = lanes[int(rng.integers(len(lanes)))]
+        s = float(rng.uniform(0.0, lane.length))
+        x, y, z = road.point_at(lane.id, s)
+        x2, y2, _ = road.point_at(lane.id, s + 1.0)
+        yaw = math.atan2(y2 - y, x2 - x) + float(rng.normal(0.0, 0.3))
+        out.append((x + float(rng.normal(0.0, 2.5)), y + float(rng.normal(0.0, 2.5)), yaw, z))
+    return out
+
+
+@pytest.mark.parametrize("name", ["highway_eight", "rural_junctions"])
+def test_locate_is_the_nearest_lane_in_direction_and_level(name: str) -> None:
+    """locate's per-cell arrays against a brute-force projection onto every lane segment."""
+    road = SumoRoadMap.from_network(name)
+    checked = 0
+    for x, y, yaw, z in _random_poses(road, 300, seed=1):
+        pose = road.locate(x, y, yaw=yaw, z=z)
+        best: tuple[float, str] | None = None
+        for lane in road.lanes.values():
+            p = lane.shape
+            for a, b in zip(p[:-1], p[1:], strict=True):
+                d = b[:2] - a[:2]
+                seg = math.hypot(*d)
+                if seg < 1e-9 or math.cos(math.atan2(d[1], d[0]) - yaw) <= 0.0:
+                    continue
+                t = min(max(((x - a[0]) * d[0] + (y - a[1]) * d[1]) / seg, 0.0), seg)
+                if abs(a[2] + t / seg * (b[2] - a[2]) - z) >= 3.0:
+                    continue
+                dist = math.hypot(x - a[0] - t * d[0] / seg, y - a[1] - t * d[1] / seg)
+                if dist <= 8.0 and (best is None or dist < best[0]):
+                    best = (dist, lane.id)
+        if best is None:
+            continue  # nothing within the grid's reach: locate may return None
+        assert pose is not None
+        assert pose.distance == pytest.approx(best[0], abs=1e-9)
+        checked += 1
+    assert checked > 250
+
+
+def test_cross_section(eight: SumoRoadMap, rural: SumoRoadMap) -> None:
+    # three 4 m lanes: from the middle one 6 m either way, from the right one 2 m and 10 m
+    assert eight.cross_section("east_1_1") == (-6.0, 6.0)
+    assert eight.cross_section("east_1_0") == (-2.0, 10.0)
+    internal = next(la.id for la in rural.lanes.values() if la.internal)
+    assert rural.cross_section(internal) is None
+
+
+@pytest.mark.parametrize("name", ["highway_eight", "rural_junctions"])
+def test_box_on_road_shortcut_agrees_with_the_corner_check(name: str) -> None:
+    """With a lane pose box_on_road may skip the map query; it must never accept a body
+    whose corners the drivable-area check puts off the road, and it agrees in all cases."""
+    road = SumoRoadMap.from_network(name)
+    length, width = 4.72, 1.85
+    results = []
+    for x, y, yaw, z in _random_poses(road, 400, seed=2):
+        pose = road.locate(x, y, yaw=yaw, z=z)
+        if pose is None:
+            continue
+        fast = road.box_on_road(x, y, yaw, length, width, pose, z)
+        slow = road.box_on_road(x, y, yaw, length, width, None, z)
+        results.append((fast, slow))
+    assert all(slow for fast, slow in results if fast)
+    assert [f for f, _ in results] == [s for _, s in results]
+    assert 0 < sum(s for _, s in results) < len(results)  # both outcomes occur
