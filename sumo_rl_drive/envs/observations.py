@@ -98,13 +98,20 @@ class VectorObservation:
         self._features = [FEATURES[n] for n in names]
         self.low = np.array([f.low for f in self._features], dtype=np.float32)
         self.high = np.array([f.high for f in self._features], dtype=np.float32)
+        # (read, low, high) with the float32 bounds as Python floats: clamping in float64 to a
+        # float32-exact bound and then rounding gives what rounding and then clipping gives
+        self._clamped = [
+            (f.read, float(lo), float(hi))
+            for f, lo, hi in zip(self._features, self.low, self.high, strict=True)
+        ]
 
     def space(self) -> spaces.Box:
         return spaces.Box(self.low, self.high, dtype=np.float32)
 
     def observe(self, state: DrivingState) -> np.ndarray:
-        v = np.fromiter((f.read(state) for f in self._features), np.float32, len(self._features))
-        return np.clip(v, self.low, self.high)
+        return np.array(
+            [min(max(read(state), lo), hi) for read, lo, hi in self._clamped], dtype=np.float32
+        )
 
 
 class ImageSource(Protocol):

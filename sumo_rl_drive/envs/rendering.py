@@ -11,17 +11,19 @@ from sumo_rl_drive.road.base import RoadMap
 FRAME_SIZE = (480, 480)  # [px] (height, width)
 
 
-def scene_vehicles(scene: Scene) -> Vehicles:
-    """The scene's other road users as the renderer's boxes (vehicles and obstacles)."""
+def scene_vehicles(scene: Scene) -> Vehicles | None:
+    """The scene's other road users as the renderer's boxes (vehicles and obstacles), or None
+    when there are none."""
     n = len(scene.yaws)
+    if not n:
+        return None
     data = np.empty((n, 7), dtype=np.float64)
-    if n:
-        data[:, 0:2] = scene.centres
-        data[:, 2] = scene.yaws
-        data[:, 3] = scene.lengths
-        data[:, 4] = scene.widths
-        data[:, 5] = scene.z  # neighbours are on the ego's level already
-        data[:, 6] = np.where(scene.obstacle, VehicleKind.OBSTACLE, VehicleKind.VEHICLE)
+    data[:, 0:2] = scene.centres
+    data[:, 2] = scene.yaws
+    data[:, 3] = scene.lengths
+    data[:, 4] = scene.widths
+    data[:, 5] = scene.z  # neighbours are on the ego's level already
+    data[:, 6] = np.where(scene.obstacle, VehicleKind.OBSTACLE, VehicleKind.VEHICLE)
     return Vehicles(data, has_z=False, has_kind=True)
 
 

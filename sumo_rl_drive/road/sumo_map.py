@@ -32,6 +32,9 @@ CURVATURE_STEP = 1.0  # sampling of the curvature profile along a lane [m]
 PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than the nearest [m]
 
 
+_TWO_PI = 2 * math.pi
+
+
 def _wrap(a: NDArray[np.float64] | float) -> NDArray[np.float64] | float:
     return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
 
@@ -304,7 +307,7 @@ class SumoRoadMap(RoadMap):
             ahead = np.cos(b.yaw - yaw) > 0.0
             ok = ahead if ok is None else ok & ahead
         score = dist if ok is None else np.where(ok, dist, np.inf)
-        k = int(np.argmin(score))
+        k = int(score.argmin())
         if score[k] == np.inf:
             return None
         if prefer is not None and b.internal[k] and prefer in self._lane_no:
@@ -317,15 +320,15 @@ class SumoRoadMap(RoadMap):
             if mine.any():
                 k = int(np.argmin(np.where(mine, score, np.inf)))
         best = int(b.seg[k])
-        ux, uy, fxk, fyk, d = float(b.ux[k]), float(b.uy[k]), float(fx[k]), float(fy[k]), float(dist[k])
-        cross = ux * fyk - uy * fxk
+        d = float(dist[k])
+        cross = float(b.ux[k]) * float(fy[k]) - float(b.uy[k]) * float(fx[k])
         lateral = d if cross > 0.0 else (-d if cross < 0.0 else 0.0)
         lane_yaw = float(b.yaw[k])
         return LanePose(
             lane=self._lane_ids[b.lane[k]],
             s=float(self._s0[best] + t[k]),
             offset=lateral,
-            heading_error=float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0,
+            heading_error=0.0 if yaw is None else (yaw - lane_yaw + math.pi) % _TWO_PI - math.pi,
             lane_yaw=lane_yaw,
             width=float(self._seg_width[best]),
             distance=d,

@@ -21,7 +21,10 @@ See ``docs/vehicle.md`` for the equations.
 from __future__ import annotations
 
 import math
+import os
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any, cast
 
 from sumo_rl_drive.vehicle.config import VehicleParams
 from sumo_rl_drive.vehicle.geometry import Box2D
@@ -254,212 +257,250 @@ class VehicleDynamics:
         dt = _check_finite("dt", dt)
         if dt <= 0.0 or dt > 1.0:
             raise ValueError(f"dt must lie in (0, 1] s, got {dt!r}")
-        (
-            inv_m,
-            inv_iz,
-            lf,
-            lr,
-            inv_wb,
-            mg,
-            inv_mg,
-            fzf0,
-            k_transfer,
-            p_max,
-            f_max,
-            split_f,
-            v_max,
-            f_brake_full,
-            c_drag,
-            f_roll,
-            mu,
-            b_f,
-            b_r,
-            c_shape,
-            e_curv,
-            delta_max,
-            delta_rate,
-            v_lo,
-            inv_blend,
-            h_nom,
-        ) = self._c
-        n = max(1, math.ceil(dt / h_nom - 1e-9))
-        h = dt / n
-        inv_h = 1.0 / h
-
-        thr = a_cmd if a_cmd > 0.0 else 0.0
-        f_brake = -a_cmd * f_brake_full if a_cmd < 0.0 else 0.0
-        delta_target = -s_cmd * delta_max  # internal road-wheel angle: counter-clockwise positive
-        d_step = delta_rate * h
-        split_r = 1.0 - split_f
-        fz_min = 0.05 * mg
-        fz_max = mg - fz_min
-        dv_lim = mu * mg * inv_m  # friction-limited lateral acceleration [m/s²]
-        dr_lim = mu * mg * (lf if lf > lr else lr) * inv_iz  # friction-limited yaw accel [rad/s²]
-
-        atan = math.atan
-        atan2 = math.atan2
-        sin = math.sin
-        cos = math.cos
-        sqrt = math.sqrt
-
-        x, y, yaw = self._x, self._y, self._yaw
-        u, v, r = self._u, self._v, self._r
-        delta, ax = self._delta, self._ax
-        sum_ax = 0.0
-        sum_ay = 0.0
-
-        for _ in range(n):
-            # steering actuator: first-order position servo with a rate limit
-            dd = delta_target - delta
-            if dd > d_step:
-                dd = d_step
-            elif dd < -d_step:
-                dd = -d_step
-            delta += dd
-
-            # drive force: torque-limited, then power-limited, faded out at the speed limit
-            if thr > 0.0 and u < v_max:
-                f_av = f_max if u * f_max <= p_max else p_max / u
-                if v_max - u < 1.0:
-                    f_av *= v_max - u
-                f_drive = thr * f_av
-            else:
-                f_drive = 0.0
-
-            # axle loads with longitudinal load transfer (from the previous sub-step's ax)
-            fzf = fzf0 - k_transfer * ax
-            if fzf < fz_min:
-                fzf = fz_min
-            elif fzf > fz_max:
-                fzf = fz_max
-            fzr = mg - fzf
-            muf = mu * fzf
-            mur = mu * fzr
-
-            # longitudinal tyre forces: brakes oppose the rolling direction, distributed in
-            # proportion to axle load (ideal EBD); each axle limited to μ·F_z (ABS / TC)
-            sgn = 1.0 if u > 0.0 else (-1.0 if u < 0.0 else 0.0)
-            fxf = split_f * f_drive - sgn * f_brake * fzf * inv_mg
-            fxr = split_r * f_drive - sgn * f_brake * fzr * inv_mg
-            if fxf > muf:
-                fxf = muf
-            elif fxf < -muf:
-                fxf = -muf
-            if fxr > mur:
-                fxr = mur
-            elif fxr < -mur:
-                fxr = -mur
-            f_res_mag = c_drag * u * u + f_roll
-            f_res = sgn * f_res_mag
-            # deceleration the resistive forces (brakes, drag, rolling) can supply: they may bring
-            # the car to rest but never reverse it; at rest they hold it (static friction)
-            res = f_res_mag
-            if f_brake > 0.0:
-                res += (abs(fxf) + abs(fxr)) if sgn != 0.0 else min(f_brake, mu * mg)
-            res *= inv_m
-
-            # blend weight: 0 = kinematic, 1 = dynamic
-            w = (sqrt(u * u + v * v) - v_lo) * inv_blend
-            if w >= 1.0:
-                w = 1.0
-            elif w <= 0.0:
-                w = 0.0
-
-            if w > 0.0:
-                # slip angles from the wheel-frame velocities (also valid when sliding backwards
-                # after a spin: |u_w| keeps α in [−π/2, π/2]); magic-formula lateral forces with
-                # peak μ·F_z; friction circle: where |(F_x, F_y)| > μ·F_z both are scaled down
-                # (the resultant keeps its direction, so a sliding axle still damps the motion)
-                cd = cos(delta)
-                sd = sin(delta)
-                vyf = v + lf * r
-                alpha_f = -atan2(vyf * cd - u * sd, abs(u * cd + vyf * sd))
-                alpha_r = -atan2(v - lr * r, abs(u))
-                bx = b_f * alpha_f
-                fyf = muf * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
-                bx = b_r * alpha_r
-                fyr = mur * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
-                ff = fxf * fxf + fyf * fyf
-                if ff > muf * muf:
-                    k = muf / sqrt(ff)
-                    fxf *= k
-                    fyf *= k
-                ff = fxr * fxr + fyr * fyr
-                if ff > mur * mur:
-                    k = mur / sqrt(ff)
-                    fxr *= k
-                    fyr *= k
-                fy_front = fyf * cd + fxf * sd
-                # body-frame force accelerations; the transport terms +v·r, −u·r are applied
-                # below as an exact rotation of (u, v)
-                du = (fxf * cd - fyf * sd + fxr - f_res) * inv_m
-                dv = (fy_front + fyr) * inv_m
-                dr = (lf * fy_front - lr * fyr) * inv_iz
-                if w < 1.0:
-                    t = math.tan(delta) * inv_wb
-                    dv_k = (u * lr * t - v) * inv_h
-                    dr_k = (u * t - r) * inv_h
-                    dv_k = dv_lim if dv_k > dv_lim else (-dv_lim if dv_k < -dv_lim else dv_k)
-                    dr_k = dr_lim if dr_k > dr_lim else (-dr_lim if dr_k < -dr_lim else dr_k)
-                    wk = 1.0 - w
-                    du = w * du + wk * (fxf + fxr - f_res) * inv_m
-                    dv = w * dv + wk * dv_k
-                    dr = w * dr + wk * dr_k
-            else:
-                # kinematic bicycle: v and r are driven onto u·l_r·tanδ/L and u·tanδ/L within one
-                # sub-step, at no more than the friction-limited accelerations
-                t = math.tan(delta) * inv_wb
-                du = (fxf + fxr - f_res) * inv_m
-                dv = (u * lr * t - v) * inv_h
-                dr = (u * t - r) * inv_h
-                dv = dv_lim if dv > dv_lim else (-dv_lim if dv < -dv_lim else dv)
-                dr = dr_lim if dr > dr_lim else (-dr_lim if dr < -dr_lim else dr)
-
-            # semi-implicit Euler: velocities, then the pose with the new velocities.
-            # 1) forces; brakes and resistances may stop the car but never reverse it
-            u1 = u + h * du
-            if sgn > 0.0:
-                if u1 < 0.0:
-                    u1 = u + h * (du + res)  # keep only the non-resistive part
-                    if u1 > 0.0:
-                        u1 = 0.0
-            elif sgn < 0.0:
-                if u1 > 0.0:
-                    u1 = u + h * (du - res)
-                    if u1 < 0.0:
-                        u1 = 0.0
-            elif u1 > h * res:
-                u1 -= h * res
-            elif u1 < -h * res:
-                u1 += h * res
-            else:
-                u1 = 0.0  # held at rest: no creep
-            v1 = v + h * dv
-            r_new = r + h * dr
-            # 2) transport terms u̇ = +v·r, v̇ = −u·r (dynamic part) as an exact rotation by
-            # θ = w·r·h (Cayley form, norm-preserving): explicit Euler would add energy in spins
-            wk = 1.0 - w
-            sum_ax += (u1 - u) * inv_h - wk * v * r
-            sum_ay += (v1 - v) * inv_h + wk * u * r
-            ax = (u1 - u) * inv_h
-            if w > 0.0:
-                th = 0.25 * w * h * (r + r_new)  # half angle, mid-step yaw rate
-                den = 1.0 / (1.0 + th * th)
-                c = (1.0 - th * th) * den
-                s = 2.0 * th * den
-                u, v = c * u1 + s * v1, c * v1 - s * u1
-            else:
-                u, v = u1, v1
-            r = r_new
-            yaw += h * r
-            c = cos(yaw)
-            s = sin(yaw)
-            x += h * (u * c - v * s)
-            y += h * (u * s + v * c)
-
+        x, y, yaw, u, v, r, delta, ax, mean_ax, mean_ay = _INTEGRATE(
+            self._c, self._x, self._y, self._yaw, self._u, self._v, self._r, self._delta,
+            self._ax, a_cmd, s_cmd, dt,
+        )  # fmt: skip
         self._x, self._y = x, y
         self._yaw = (yaw + _PI) % _TWO_PI - _PI
         self._u, self._v, self._r = u, v, r
         self._delta, self._ax = delta, ax
-        self._state = VehicleState(x, y, self._yaw, u, v, r, -delta, sum_ax / n, sum_ay / n)
+        self._state = VehicleState(x, y, self._yaw, u, v, r, -delta, mean_ax, mean_ay)
         return self._state
+
+
+def _integrate(
+    consts: tuple[float, ...],
+    x: float,
+    y: float,
+    yaw: float,
+    u: float,
+    v: float,
+    r: float,
+    delta: float,
+    ax: float,
+    a_cmd: float,
+    s_cmd: float,
+    dt: float,
+) -> tuple[float, float, float, float, float, float, float, float, float, float]:
+    """Integrate ``dt`` [s] from the state (x, y [m], yaw [rad], u, v [m/s], r [rad/s], delta
+    [rad], ax [m/s²]) under the checked controls; ``consts`` are the model constants of
+    :meth:`VehicleDynamics.__init__`. Returns the new state, then the mean longitudinal and
+    lateral accelerations [m/s²]. Pure float math, so that numba can compile it unchanged."""
+    (
+        inv_m,
+        inv_iz,
+        lf,
+        lr,
+        inv_wb,
+        mg,
+        inv_mg,
+        fzf0,
+        k_transfer,
+        p_max,
+        f_max,
+        split_f,
+        v_max,
+        f_brake_full,
+        c_drag,
+        f_roll,
+        mu,
+        b_f,
+        b_r,
+        c_shape,
+        e_curv,
+        delta_max,
+        delta_rate,
+        v_lo,
+        inv_blend,
+        h_nom,
+    ) = consts
+    n = max(1, math.ceil(dt / h_nom - 1e-9))
+    h = dt / n
+    inv_h = 1.0 / h
+
+    thr = a_cmd if a_cmd > 0.0 else 0.0
+    f_brake = -a_cmd * f_brake_full if a_cmd < 0.0 else 0.0
+    delta_target = -s_cmd * delta_max  # internal road-wheel angle: counter-clockwise positive
+    d_step = delta_rate * h
+    split_r = 1.0 - split_f
+    fz_min = 0.05 * mg
+    fz_max = mg - fz_min
+    dv_lim = mu * mg * inv_m  # friction-limited lateral acceleration [m/s²]
+    dr_lim = mu * mg * (lf if lf > lr else lr) * inv_iz  # friction-limited yaw accel [rad/s²]
+
+    atan = math.atan
+    atan2 = math.atan2
+    sin = math.sin
+    cos = math.cos
+    sqrt = math.sqrt
+
+    sum_ax = 0.0
+    sum_ay = 0.0
+
+    for _ in range(n):
+        # steering actuator: first-order position servo with a rate limit
+        dd = delta_target - delta
+        if dd > d_step:
+            dd = d_step
+        elif dd < -d_step:
+            dd = -d_step
+        delta += dd
+
+        # drive force: torque-limited, then power-limited, faded out at the speed limit
+        if thr > 0.0 and u < v_max:
+            f_av = f_max if u * f_max <= p_max else p_max / u
+            if v_max - u < 1.0:
+                f_av *= v_max - u
+            f_drive = thr * f_av
+        else:
+            f_drive = 0.0
+
+        # axle loads with longitudinal load transfer (from the previous sub-step's ax)
+        fzf = fzf0 - k_transfer * ax
+        if fzf < fz_min:
+            fzf = fz_min
+        elif fzf > fz_max:
+            fzf = fz_max
+        fzr = mg - fzf
+        muf = mu * fzf
+        mur = mu * fzr
+
+        # longitudinal tyre forces: brakes oppose the rolling direction, distributed in
+        # proportion to axle load (ideal EBD); each axle limited to μ·F_z (ABS / TC)
+        sgn = 1.0 if u > 0.0 else (-1.0 if u < 0.0 else 0.0)
+        fxf = split_f * f_drive - sgn * f_brake * fzf * inv_mg
+        fxr = split_r * f_drive - sgn * f_brake * fzr * inv_mg
+        if fxf > muf:
+            fxf = muf
+        elif fxf < -muf:
+            fxf = -muf
+        if fxr > mur:
+            fxr = mur
+        elif fxr < -mur:
+            fxr = -mur
+        f_res_mag = c_drag * u * u + f_roll
+        f_res = sgn * f_res_mag
+        # deceleration the resistive forces (brakes, drag, rolling) can supply: they may bring
+        # the car to rest but never reverse it; at rest they hold it (static friction)
+        res = f_res_mag
+        if f_brake > 0.0:
+            res += (abs(fxf) + abs(fxr)) if sgn != 0.0 else min(f_brake, mu * mg)
+        res *= inv_m
+
+        # blend weight: 0 = kinematic, 1 = dynamic
+        w = (sqrt(u * u + v * v) - v_lo) * inv_blend
+        if w >= 1.0:
+            w = 1.0
+        elif w <= 0.0:
+            w = 0.0
+
+        if w > 0.0:
+            # slip angles from the wheel-frame velocities (also valid when sliding backwards
+            # after a spin: |u_w| keeps α in [−π/2, π/2]); magic-formula lateral forces with
+            # peak μ·F_z; friction circle: where |(F_x, F_y)| > μ·F_z both are scaled down
+            # (the resultant keeps its direction, so a sliding axle still damps the motion)
+            cd = cos(delta)
+            sd = sin(delta)
+            vyf = v + lf * r
+            alpha_f = -atan2(vyf * cd - u * sd, abs(u * cd + vyf * sd))
+            alpha_r = -atan2(v - lr * r, abs(u))
+            bx = b_f * alpha_f
+            fyf = muf * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
+            bx = b_r * alpha_r
+            fyr = mur * sin(c_shape * atan(bx - e_curv * (bx - atan(bx))))
+            ff = fxf * fxf + fyf * fyf
+            if ff > muf * muf:
+                k = muf / sqrt(ff)
+                fxf *= k
+                fyf *= k
+            ff = fxr * fxr + fyr * fyr
+            if ff > mur * mur:
+                k = mur / sqrt(ff)
+                fxr *= k
+                fyr *= k
+            fy_front = fyf * cd + fxf * sd
+            # body-frame force accelerations; the transport terms +v·r, −u·r are applied
+            # below as an exact rotation of (u, v)
+            du = (fxf * cd - fyf * sd + fxr - f_res) * inv_m
+            dv = (fy_front + fyr) * inv_m
+            dr = (lf * fy_front - lr * fyr) * inv_iz
+            if w < 1.0:
+                t = math.tan(delta) * inv_wb
+                dv_k = (u * lr * t - v) * inv_h
+                dr_k = (u * t - r) * inv_h
+                dv_k = dv_lim if dv_k > dv_lim else (-dv_lim if dv_k < -dv_lim else dv_k)
+                dr_k = dr_lim if dr_k > dr_lim else (-dr_lim if dr_k < -dr_lim else dr_k)
+                wk = 1.0 - w
+                du = w * du + wk * (fxf + fxr - f_res) * inv_m
+                dv = w * dv + wk * dv_k
+                dr = w * dr + wk * dr_k
+        else:
+            # kinematic bicycle: v and r are driven onto u·l_r·tanδ/L and u·tanδ/L within one
+            # sub-step, at no more than the friction-limited accelerations
+            t = math.tan(delta) * inv_wb
+            du = (fxf + fxr - f_res) * inv_m
+            dv = (u * lr * t - v) * inv_h
+            dr = (u * t - r) * inv_h
+            dv = dv_lim if dv > dv_lim else (-dv_lim if dv < -dv_lim else dv)
+            dr = dr_lim if dr > dr_lim else (-dr_lim if dr < -dr_lim else dr)
+
+        # semi-implicit Euler: velocities, then the pose with the new velocities.
+        # 1) forces; brakes and resistances may stop the car but never reverse it
+        u1 = u + h * du
+        if sgn > 0.0:
+            if u1 < 0.0:
+                u1 = u + h * (du + res)  # keep only the non-resistive part
+                if u1 > 0.0:
+                    u1 = 0.0
+        elif sgn < 0.0:
+            if u1 > 0.0:
+                u1 = u + h * (du - res)
+                if u1 < 0.0:
+                    u1 = 0.0
+        elif u1 > h * res:
+            u1 -= h * res
+        elif u1 < -h * res:
+            u1 += h * res
+        else:
+            u1 = 0.0  # held at rest: no creep
+        v1 = v + h * dv
+        r_new = r + h * dr
+        # 2) transport terms u̇ = +v·r, v̇ = −u·r (dynamic part) as an exact rotation by
+        # θ = w·r·h (Cayley form, norm-preserving): explicit Euler would add energy in spins
+        wk = 1.0 - w
+        sum_ax += (u1 - u) * inv_h - wk * v * r
+        sum_ay += (v1 - v) * inv_h + wk * u * r
+        ax = (u1 - u) * inv_h
+        if w > 0.0:
+            th = 0.25 * w * h * (r + r_new)  # half angle, mid-step yaw rate
+            den = 1.0 / (1.0 + th * th)
+            c = (1.0 - th * th) * den
+            s = 2.0 * th * den
+            u, v = c * u1 + s * v1, c * v1 - s * u1
+        else:
+            u, v = u1, v1
+        r = r_new
+        yaw += h * r
+        c = cos(yaw)
+        s = sin(yaw)
+        x += h * (u * c - v * s)
+        y += h * (u * s + v * c)
+    return x, y, yaw, u, v, r, delta, ax, sum_ax / n, sum_ay / n
+
+
+def _compiled(fn: Callable[..., Any]) -> Callable[..., Any]:
+    """``fn`` compiled with numba when it is installed (and ``SUMO_RL_DRIVE_JIT`` is not 0),
+    else ``fn`` itself. Compiled and pure-Python integration give bit-identical states
+    (tested), so the choice changes speed, never results."""
+    if os.environ.get("SUMO_RL_DRIVE_JIT", "1") == "0":
+        return fn
+    try:
+        import numba
+    except ImportError:
+        return fn
+    return cast(Callable[..., Any], numba.njit(cache=True, fastmath=False)(fn))
+
+
+_INTEGRATE = _compiled(_integrate)
+JIT = _INTEGRATE is not _integrate  # whether the integration runs compiled

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -175,7 +176,7 @@ def test_locate_is_the_nearest_lane_in_direction_and_level(name: str) -> None:
         best: tuple[float, str] | None = None
         for lane in road.lanes.values():
             p = lane.shape
-            for a, b in zip(p[:-1], p[1:], strict=True):
+            for a, b in itertools.pairwise(p):
                 d = b[:2] - a[:2]
                 seg = math.hypot(*d)
                 if seg < 1e-9 or math.cos(math.atan2(d[1], d[0]) - yaw) <= 0.0:

@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 import math
+import os
+import random
+import subprocess
+import sys
 
 import numpy as np
 import pydantic
 import pytest
 
-from sumo_rl_drive.vehicle import VehicleDynamics, VehicleParams, VehicleState
+from sumo_rl_drive.vehicle import VehicleDynamics, VehicleParams, VehicleState, dynamics
 
 KMH = 1.0 / 3.6
 DT = 0.1
@@ -460,3 +464,37 @@ def test_random_controls_stay_physical(mu: float) -> None:
             assert abs(s.accel_long) < 1.1 * limit + 1.5
             assert s.ground_speed <= params.max_speed + 1e-6
             assert abs(s.yaw_rate) < 4.0
+
+
+def test_compiled_integration_is_bit_identical_to_pure_python(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """numba (when installed) compiles the sub-step loop; the states must not change by a bit,
+    through drive, brake, full-lock steering (spins) and standstill."""
+
+    if not dynamics.JIT:
+        pytest.skip("numba is not installed or SUMO_RL_DRIVE_JIT=0: only the pure loop runs")
+
+    def run(integrate: object, seed: int) -> list[VehicleState]:
+        monkeypatch.setattr(dynamics, "_INTEGRATE", integrate)
+        car = VehicleDynamics()
+        car.reset(1.0, 2.0, 0.3, 0.0)
+        rng = random.Random(seed)
+        states = []
+        for i in range(1500):
+            throttle = 1.0 if i % 50 == 0 else rng.uniform(-1.0, 1.0)
+            steer = rng.uniform(-1.0, 1.0) * (0.1 if i % 300 < 200 else 1.0)
+            states.append(car.step(throttle, steer))
+        return states
+
+    compiled = dynamics._INTEGRATE
+    for seed in range(3):
+        assert run(compiled, seed) == run(dynamics._integrate, seed)
+
+
+def test_pure_python_integration_when_the_jit_is_switched_off() -> None:
+    code = "from sumo_rl_drive.vehicle import dynamics as d; print(d.JIT)"
+    env = {**os.environ, "SUMO_RL_DRIVE_JIT": "0"}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "False"
