@@ -225,8 +225,22 @@ def _libsumo_floor(network: str, steps: int, lane: str, traffic: TrafficConfig) 
         return 1e6 * (time.perf_counter() - t) / steps
 
 
+WARMUP_STEPS = 50
+"""Untimed steps before every throughput measurement (ours and the peers'): first-call costs
+such as loading the compiled dynamics from numba's cache or rasterising a map stay out."""
+
+
+def _warm_up(env: Any, seed: int) -> None:
+    env.reset(seed=seed)
+    for _ in range(WARMUP_STEPS):
+        _, _, term, trunc, _ = env.step(env.action_space.sample())
+        if term or trunc:
+            env.reset()
+
+
 def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
-    """Time ``steps`` env steps with random actions; resets are timed apart."""
+    """Time ``steps`` env steps with random actions (after :data:`WARMUP_STEPS` untimed
+    ones); resets are timed apart."""
     import gymnasium as gym
 
     import sumo_rl_drive  # noqa: F401  (registers the envs)
@@ -235,6 +249,7 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
     env: Any = gym.make(f"{NAMESPACE}/{task}").unwrapped
     try:
         env.action_space.seed(seed)
+        _warm_up(env, seed + 1)
         reset_times = []
         t = time.perf_counter()
         env.reset(seed=seed)
@@ -302,6 +317,7 @@ def bench_highway_env(steps: int = 200, seed: int = 0) -> PeerBenchRow | None:
     env = gym.make("highway-fast-v0", config=config)
     try:
         env.action_space.seed(seed)
+        _warm_up(env, seed + 1)
         env.reset(seed=seed)
         step_time, done = 0.0, 0
         while done < steps:

@@ -276,7 +276,22 @@ def test_iqn_rows() -> None:
 def test_network_width_512_for_navigation_256_otherwise(task: str) -> None:
     width = 512 if task in NAVIGATION else 256
     for algo in ALGORITHM_NAMES:
-        assert load_hyperparameters(task, algo).policy_kwargs.net_arch == (width, width), algo
+        kwargs = load_hyperparameters(task, algo).policy_kwargs
+        layers = getattr(kwargs, "state_net_arch", ()) + kwargs.net_arch
+        assert layers == (width, width), algo
+
+
+def test_iqn_on_vector_tasks_learns_its_state_embedding() -> None:
+    """Vector tasks: psi is the first 256-unit layer (the raw 3-10 features would otherwise be
+    what phi(tau) multiplies); pixel tasks: the extractor's output, as in the thesis."""
+    for task in TASKS:
+        kwargs = load_hyperparameters(task, "iqn").policy_kwargs
+        pixels = kwargs.features_extractor_class is not None
+        assert kwargs.state_net_arch == (() if pixels else (256,)), task
+    model = _built("CruiseControl-v0", "iqn")
+    net = model.policy.quantile_net  # type: ignore[attr-defined]
+    assert net.embedding_dim == 256
+    assert [m.out_features for m in net.state_net if isinstance(m, th.nn.Linear)] == [256]
 
 
 @pytest.mark.parametrize("algo", ALGORITHM_NAMES)

@@ -147,6 +147,18 @@ def entries(task_id: str, algo: str) -> list[Entry]:
         ]
     width_note = f"{T41}: 2 hidden layers of {task.width} units (f_π, used for every network)"
     policy_kwargs: list[Entry] = [("net_arch", [task.width, task.width], width_note)]
+    if algo == "iqn" and not task.pixels:
+        # vector observations: the first hidden layer is the state embedding psi that the
+        # cosine embedding multiplies (the IQN paper's learned torso), the second the head f
+        policy_kwargs = [
+            (
+                "state_net_arch",
+                [task.width],
+                f"{T41}: the first of the 2 layers of {task.width} as the state embedding ψ "
+                "(project: IQN paper §3, not the raw vector)",
+            ),
+            ("net_arch", [task.width], f"{T41}: the second layer, the head f after ψ ⊙ φ(τ)"),
+        ]
     if task.pixels:
         policy_kwargs.append(
             ("features_extractor_class", "ImageVectorExtractor", "thesis 2.12.3: CNN + vector")

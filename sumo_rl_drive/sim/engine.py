@@ -407,10 +407,15 @@ class SumoEngine:
         collisions = tuple((c.collider, c.victim, c.type) for c in api.simulation.getCollisions())
         arrived = tuple(api.simulation.getArrivedIDList())
         self.traffic.after_step(arrived)
-        for front in self.front.values():
-            front.after_step()
-        for obstacles in self.obstacles.values():
-            obstacles.after_step()
+        controllers: list[FrontVehicle | Obstacles] = [
+            *self.front.values(),
+            *self.obstacles.values(),
+        ]
+        busy = [c for c in controllers if c.busy]
+        if busy:
+            alive = set(api.vehicle.getIDList())  # one listing for every controller
+            for controller in busy:
+                controller.after_step(alive)
         c = self.counters
         c.steps += 1
         c.teleports += teleports

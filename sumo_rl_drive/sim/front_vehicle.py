@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Collection
 from typing import Any
 
 import numpy as np
@@ -49,17 +51,29 @@ class FrontVehicle:
         if self.config.start_probability > 0 and rng.random() < self.config.start_probability:
             self._appear()
 
-    def after_step(self) -> None:
-        """Per-step update: appear, change speed, leave."""
-        if not self.present and self.config.appear_rate <= 0.0:
+    @property
+    def busy(self) -> bool:
+        """Whether :meth:`after_step` has anything to do (a vehicle present or one may come)."""
+        return self.present or self.config.appear_rate > 0.0
+
+    def after_step(self, alive: Collection[str] | None = None) -> None:
+        """Per-step update: appear, change speed, leave.
+
+        Args:
+            alive: the ids of the vehicles in the simulation now (``vehicle.getIDList()``),
+                when the caller has them; read here otherwise.
+        """
+        if not self.busy:
             return  # nothing can happen
+        if alive is None:
+            alive = set(self.api.vehicle.getIDList())
         now = self.api.simulation.getTime()
-        if self.ego not in self.api.vehicle.getIDList():
+        if self.ego not in alive:
             self.remove()  # no ego, no front vehicle
             return
         if (
             self.present
-            and self.vid not in self.api.vehicle.getIDList()
+            and self.vid not in alive
             and self.vid not in self.api.simulation.getPendingVehicles()
         ):
             self.present = False  # arrived or removed by SUMO
@@ -68,7 +82,7 @@ class FrontVehicle:
             if rate > 0 and self.rng.random() < rate * self.api.simulation.getDeltaT():
                 self._appear()
             return
-        if self.vid not in self.api.vehicle.getIDList():
+        if self.vid not in alive:
             return  # still waiting for insertion
         if now >= self._leave_at or self._too_far():
             self.remove()
@@ -106,7 +120,7 @@ class FrontVehicle:
     def _too_far(self) -> bool:
         ex, ey = self.api.vehicle.getPosition(self.ego)
         fx, fy = self.api.vehicle.getPosition(self.vid)
-        return bool(np.hypot(fx - ex, fy - ey) > self.config.max_distance)
+        return math.hypot(fx - ex, fy - ey) > self.config.max_distance
 
     def _ensure_type(self) -> None:
         cfg = self.config

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Collection
 from dataclasses import dataclass
 from typing import Any
 
@@ -57,26 +59,36 @@ class Obstacles:
     def obstacles(self) -> list[Obstacle]:
         return [self.active[k] for k in sorted(self.active)]
 
-    def after_step(self) -> None:
-        if not self.active and self.config.rate <= 0.0:
+    @property
+    def busy(self) -> bool:
+        """Whether :meth:`after_step` has anything to do (obstacles out or more to come)."""
+        return bool(self.active) or self.config.rate > 0.0
+
+    def after_step(self, alive: Collection[str] | None = None) -> None:
+        """Per-step update: remove the obstacles the ego has passed, maybe place a new one.
+
+        Args:
+            alive: the ids of the vehicles in the simulation now (``vehicle.getIDList()``),
+                when the caller has them; read here otherwise.
+        """
+        if not self.busy:
             return  # nothing to place or remove
         veh = self.api.vehicle
-        if self.ego not in veh.getIDList():
+        if alive is None:
+            alive = set(veh.getIDList())
+        if self.ego not in alive:
             return
         ex, ey = veh.getPosition(self.ego)
-        yaw = np.radians(90.0 - veh.getAngle(self.ego))
-        heading = np.array([np.cos(yaw), np.sin(yaw)])
-        alive = set(veh.getIDList())
+        yaw = math.radians(90.0 - veh.getAngle(self.ego))
+        hx, hy = math.cos(yaw), math.sin(yaw)
+        behind = -self.config.remove_behind - self.config.length
         for oid, obs in list(self.active.items()):
             if oid not in alive:  # SUMO dropped it (e.g. teleported): forget it
                 self.active.pop(oid)
                 self.removed += 1
-                continue
-            ahead = float(np.dot(np.array([obs.x - ex, obs.y - ey]), heading))
-            if ahead < -self.config.remove_behind - self.config.length:
+            elif (obs.x - ex) * hx + (obs.y - ey) * hy < behind:
                 self._remove(oid)
-            else:
-                veh.setSpeed(oid, 0.0)
+            # else it stays: setSpeed(0) in place() holds it until removed
         rate = self.config.rate
         if (
             rate > 0

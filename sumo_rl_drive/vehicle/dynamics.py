@@ -257,7 +257,7 @@ class VehicleDynamics:
         dt = _check_finite("dt", dt)
         if dt <= 0.0 or dt > 1.0:
             raise ValueError(f"dt must lie in (0, 1] s, got {dt!r}")
-        x, y, yaw, u, v, r, delta, ax, mean_ax, mean_ay = _INTEGRATE(
+        x, y, yaw, u, v, r, delta, ax, mean_ax, mean_ay = (_INTEGRATE or integrator())(
             self._c, self._x, self._y, self._yaw, self._u, self._v, self._r, self._delta,
             self._ax, a_cmd, s_cmd, dt,
         )  # fmt: skip
@@ -502,5 +502,18 @@ def _compiled(fn: Callable[..., Any]) -> Callable[..., Any]:
     return cast(Callable[..., Any], numba.njit(cache=True, fastmath=False)(fn))
 
 
-_INTEGRATE = _compiled(_integrate)
-JIT = _INTEGRATE is not _integrate  # whether the integration runs compiled
+_INTEGRATE: Callable[..., Any] | None = None  # resolved at the first step (no import-time JIT)
+
+
+def integrator() -> Callable[..., Any]:
+    """The integration function in use: :func:`_integrate` compiled by numba when available
+    (loaded from numba's on-disk cache after the first compilation), else :func:`_integrate`."""
+    global _INTEGRATE
+    if _INTEGRATE is None:
+        _INTEGRATE = _compiled(_integrate)
+    return _INTEGRATE
+
+
+def jit_active() -> bool:
+    """Whether the integration runs numba-compiled."""
+    return integrator() is not _integrate

@@ -472,7 +472,7 @@ def test_compiled_integration_is_bit_identical_to_pure_python(
     """numba (when installed) compiles the sub-step loop; the states must not change by a bit,
     through drive, brake, full-lock steering (spins) and standstill."""
 
-    if not dynamics.JIT:
+    if not dynamics.jit_active():
         pytest.skip("numba is not installed or SUMO_RL_DRIVE_JIT=0: only the pure loop runs")
 
     def run(integrate: object, seed: int) -> list[VehicleState]:
@@ -487,13 +487,13 @@ def test_compiled_integration_is_bit_identical_to_pure_python(
             states.append(car.step(throttle, steer))
         return states
 
-    compiled = dynamics._INTEGRATE
+    compiled = dynamics.integrator()
     for seed in range(3):
         assert run(compiled, seed) == run(dynamics._integrate, seed)
 
 
 def test_pure_python_integration_when_the_jit_is_switched_off() -> None:
-    code = "from sumo_rl_drive.vehicle import dynamics as d; print(d.JIT)"
+    code = "from sumo_rl_drive.vehicle import dynamics as d; print(d.jit_active())"
     env = {**os.environ, "SUMO_RL_DRIVE_JIT": "0"}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr

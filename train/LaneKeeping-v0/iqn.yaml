@@ -8,4 +8,5 @@ n_quantiles: 64  # table 4.1: m
 n_target_quantiles: 64  # table 4.1: m'
 n_action_quantiles: 32  # table 4.1: m~
 policy_kwargs:
-  net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
+  state_net_arch: [256]  # table 4.1: the first of the 2 layers of 256 as the state embedding ψ (project: IQN paper §3, not the raw vector)
+  net_arch: [256]  # table 4.1: the second layer, the head f after ψ ⊙ φ(τ)
