@@ -35,6 +35,10 @@ EGO = "ego"
 OFFSET_TOLERANCE = 0.01  # SUMO stores lane shapes to 1 cm: lane spacings vary by that [m]
 
 
+_NO_FLAGS = np.zeros(0, dtype=bool)
+_NO_FLAGS.flags.writeable = False
+
+
 class DrivingEnv(gym.Env[Any, Any]):
     """A driving task on a SUMO network (see the task modules for each task's documentation).
 
@@ -213,7 +217,9 @@ class DrivingEnv(gym.Env[Any, Any]):
         box = ego.footprint()
         n = report.neighbours
         centres, yaws = neighbour_boxes(n)
-        collision = check_collision(box, n, self.road, ego.z, report.sumo_collisions, pose)
+        collision = check_collision(
+            box, n, self.road, ego.z, report.sumo_collisions, pose, (centres, yaws)
+        )
         if pose is not None:
             offset, heading, width, lane = pose.offset, pose.heading_error, pose.width, pose.lane
             curvature = self.road.curvature(pose.lane, pose.s)
@@ -252,10 +258,10 @@ class DrivingEnv(gym.Env[Any, Any]):
             target_speed = nav.target_speed
             target = self.navigator.target_xy
             success = success and not terminal
-        scene = Scene(
-            box, ego.z, centres, yaws, n.length, n.width,
-            np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool), target,
-        )  # fmt: skip
+        obstacle = (
+            np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool) if n.types else _NO_FLAGS
+        )
+        scene = Scene(box, ego.z, centres, yaws, n.length, n.width, obstacle, target)
         return DrivingState(
             vehicle=vehicle,
             controls=controls,

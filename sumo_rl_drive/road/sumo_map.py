@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+from bisect import bisect_right
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -76,7 +77,7 @@ class SumoRoadMap(RoadMap):
             k: np.array([self._lane_no[k], *(self._lane_no[s] for s in lanes[k].successors)])
             for k in self._lane_ids
         }
-        self._curvature: dict[str, tuple[FloatArray, FloatArray]] = {}
+        self._curvature: dict[str, tuple[list[float], list[float]]] = {}
         self._flat_lanes = {k for k, v in lanes.items() if np.abs(v.shape[:, 2]).max() == 0.0}
         self._build_segments()
         self._build_grid()
@@ -389,9 +390,17 @@ class SumoRoadMap(RoadMap):
             return self.exact_curvature(lane, s, span)
         profile = self._curvature.get(lane)
         if profile is None:
-            profile = self._curvature[lane] = self._curvature_profile(lane, span)
+            grid_a, values_a = self._curvature_profile(lane, span)
+            profile = self._curvature[lane] = (grid_a.tolist(), values_a.tolist())
         grid, values = profile
-        return float(np.interp(s, grid, values))
+        # np.interp's arithmetic on Python floats (same result, without the array round trip)
+        if s <= grid[0]:
+            return values[0]
+        if s >= grid[-1]:
+            return values[-1]
+        j = bisect_right(grid, s) - 1
+        slope = (values[j + 1] - values[j]) / (grid[j + 1] - grid[j])
+        return slope * (s - grid[j]) + values[j]
 
     def _curvature_profile(self, lane_id: str, span: float) -> tuple[FloatArray, FloatArray]:
         """Curvature sampled along a lane, from one polyline extended ``span`` metres onto the

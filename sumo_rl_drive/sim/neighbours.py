@@ -114,28 +114,31 @@ _NONE = NO_NEIGHBOURS
 def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbours:
     if len(results) <= 1 and (not results or vid in results):
         return _NONE
-    tc = api.constants
+    p3, ang, ln, wd, sp, ty = _vars(api)
     ego = results.get(vid)
-    ex, ey, ez = ego[tc.VAR_POSITION3D] if ego else api.vehicle.getPosition3D(vid)
+    ex, ey, ez = ego[p3] if ego else api.vehicle.getPosition3D(vid)
     others = sorted(k for k in results if k != vid)
-    pos = np.array([results[k][tc.VAR_POSITION3D] for k in others], dtype=float).reshape(-1, 3)
-    horizontal = np.hypot(pos[:, 0] - ex, pos[:, 1] - ey)
-    keep = same_level(pos[:, 2] - ez, horizontal)
-    kept = [k for k, m in zip(others, keep, strict=True) if m]
-    dropped = tuple(k for k, m in zip(others, keep, strict=True) if not m)
-
-    def arr(var: int) -> NDArray[np.float64]:
-        return np.array([results[k][var] for k in kept], dtype=float)
-
+    rows = [results[k] for k in others]
+    # one (N, 7) array: x, y, z, angle, length, width, speed
+    data = np.array([(*r[p3], r[ang], r[ln], r[wd], r[sp]) for r in rows], dtype=float)
+    horizontal = np.hypot(data[:, 0] - ex, data[:, 1] - ey)
+    keep = same_level(data[:, 2] - ez, horizontal)
+    if keep.all():
+        kept, dropped = tuple(others), ()
+    else:
+        kept = tuple(k for k, m in zip(others, keep, strict=True) if m)
+        dropped = tuple(k for k, m in zip(others, keep, strict=True) if not m)
+        data = data[keep]
+        rows = [r for r, m in zip(rows, keep, strict=True) if m]
     return Neighbours(
-        ids=tuple(kept),
-        x=pos[keep, 0],
-        y=pos[keep, 1],
-        z=pos[keep, 2],
-        angle=arr(tc.VAR_ANGLE),
-        length=arr(tc.VAR_LENGTH),
-        width=arr(tc.VAR_WIDTH),
-        speed=arr(tc.VAR_SPEED),
-        types=tuple(results[k][tc.VAR_TYPE] for k in kept),
+        ids=kept,
+        x=data[:, 0],
+        y=data[:, 1],
+        z=data[:, 2],
+        angle=data[:, 3],
+        length=data[:, 4],
+        width=data[:, 5],
+        speed=data[:, 6],
+        types=tuple(r[ty] for r in rows),
         other_level=dropped,
     )

@@ -62,14 +62,16 @@ def check_collision(
     z: float | None = None,
     sumo_reported: tuple[tuple[str, str], ...] = (),
     pose: LanePose | None = None,
+    boxes: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> Collision:
     """Collision of the ego box with a neighbour (same level only), the road edge, or per SUMO.
 
     Off road means a corner of the ego's body lies outside the drivable area (lanes and
     junctions) of the ego's level; ``pose`` (the ego centre's lane pose) speeds that up.
+    ``boxes``: the neighbours' :func:`neighbour_boxes`, when the caller has them already.
     """
     if len(neighbours):
-        centres, yaws = neighbour_boxes(neighbours)
+        centres, yaws = boxes if boxes is not None else neighbour_boxes(neighbours)
         hit = overlaps_any(ego, centres, yaws, neighbours.length, neighbours.width)
         if hit.any():
             i = int(np.flatnonzero(hit)[0])

@@ -115,21 +115,26 @@ def overlaps_any(
         (``np.any`` of it answers "does anything overlap").
     """
     xy = np.asarray(centres_xy, dtype=np.float64).reshape(-1, 2)
-    yaw_b = np.asarray(yaws, dtype=np.float64)
     hlb = 0.5 * np.asarray(lengths, dtype=np.float64)
     hwb = 0.5 * np.asarray(widths, dtype=np.float64)
-    ca, sa = math.cos(ego.yaw), math.sin(ego.yaw)
-    cb, sb = np.cos(yaw_b), np.sin(yaw_b)
     tx = xy[:, 0] - ego.x
     ty = xy[:, 1] - ego.y
     hla, hwa = 0.5 * ego.length, 0.5 * ego.width
+    # boxes whose circumscribed circles are apart cannot overlap (the common case: no SAT)
+    reach = math.hypot(hla, hwa) + np.hypot(hlb, hwb)
+    near = tx * tx + ty * ty <= reach * reach
+    if not near.any():
+        return near
+    yaw_b = np.asarray(yaws, dtype=np.float64)
+    ca, sa = math.cos(ego.yaw), math.sin(ego.yaw)
+    cb, sb = np.cos(yaw_b), np.sin(yaw_b)
     cd = np.abs(ca * cb + sa * sb)
     sd = np.abs(sa * cb - ca * sb)
     sep = np.abs(tx * ca + ty * sa) > hla + hlb * cd + hwb * sd
     sep |= np.abs(-tx * sa + ty * ca) > hwa + hlb * sd + hwb * cd
     sep |= np.abs(tx * cb + ty * sb) > hlb + hla * cd + hwa * sd
     sep |= np.abs(-tx * sb + ty * cb) > hwb + hla * sd + hwa * cd
-    out: NDArray[np.bool_] = ~sep
+    out: NDArray[np.bool_] = ~sep & near
     return out
 
 

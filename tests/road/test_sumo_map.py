@@ -220,3 +220,11 @@ def test_box_on_road_shortcut_agrees_with_the_corner_check(name: str) -> None:
     assert all(slow for fast, slow in results if fast)
     assert [f for f, _ in results] == [s for _, s in results]
     assert 0 < sum(s for _, s in results) < len(results)  # both outcomes occur
+
+
+def test_sampled_curvature_is_numpys_interpolation_of_the_profile(eight: SumoRoadMap) -> None:
+    rng = np.random.default_rng(3)
+    for lane in list(eight.lanes.values())[::5]:
+        grid, values = eight._curvature_profile(lane.id, 20.0)
+        for s in [-1.0, 0.0, lane.length, lane.length + 1.0, *rng.uniform(0.0, lane.length, 10)]:
+            assert eight.curvature(lane.id, float(s)) == float(np.interp(s, grid, values))
