@@ -123,9 +123,9 @@ def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbo
     data = np.array([(*r[p3], r[ang], r[ln], r[wd], r[sp]) for r in rows], dtype=float)
     horizontal = np.hypot(data[:, 0] - ex, data[:, 1] - ey)
     keep = same_level(data[:, 2] - ez, horizontal)
-    if keep.all():
-        kept, dropped = tuple(others), ()
-    else:
+    kept: tuple[str, ...] = tuple(others)
+    dropped: tuple[str, ...] = ()
+    if not keep.all():
         kept = tuple(k for k, m in zip(others, keep, strict=True) if m)
         dropped = tuple(k for k, m in zip(others, keep, strict=True) if not m)
         data = data[keep]
