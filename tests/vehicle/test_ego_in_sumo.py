@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import math
 
+import gymnasium as gym
 import pytest
 
+import sumo_rl_drive  # noqa: F401  (registers the envs)
 from sumo_rl_drive.road import SumoRoadMap
-from sumo_rl_drive.sim import SumoSession
+from sumo_rl_drive.sim import FrontVehicleConfig, SumoSession, SumoSessionError, TrafficConfig
 from sumo_rl_drive.vehicle.ego import EgoVehicle
 
 
@@ -81,3 +83,60 @@ def test_a_removed_twin_is_put_back(straight: tuple[SumoSession, EgoVehicle]) ->
     sx, sy = s.call("vehicle", "getPosition", "ego")
     box = ego.footprint()
     assert abs(sx - (box.x + box.length / 2)) < 1e-6 and abs(sy - box.y) < 1e-6
+
+
+def test_a_virtual_ego_adds_nothing_to_sumo_and_reports_nothing() -> None:
+    road = SumoRoadMap.from_network("long_straights")
+    with SumoSession("long_straights", seed=0) as s:
+        ego = EgoVehicle("ego", road)
+        ego.place("south_1", 300.0, speed=10.0)
+        lane, pos = ego.front_position()
+        s.engine.add_ego("ego", lane, pos, twin=False)
+        t0 = s.engine.sim_time()
+        for _ in range(20):
+            ego.drive(0.3, 0.0)
+            ego.locate()
+            step = s.engine.step_egos([ego.sumo_move()])
+        report = step.egos["ego"]
+        assert s.engine.vehicle_ids() == []
+        assert s.engine.sim_time() == pytest.approx(t0 + 2.0)  # SUMO still advances
+        assert (len(report.neighbours), report.leader, report.sumo_collisions) == (0, None, ())
+        s.engine.set_ego_route("ego", ["south"])  # accepted (edges checked), nothing to route
+
+
+def test_nothing_may_need_to_see_a_virtual_ego() -> None:
+    with SumoSession("long_straights", seed=0) as s:
+        e = s.engine
+        e.configure_traffic(TrafficConfig(density=1.0))
+        with pytest.raises(SumoSessionError, match="cannot be virtual"):
+            e.add_ego("ego", "south_1", 100.0, twin=False)
+        e.configure_traffic(TrafficConfig(density=0.0))
+        s.reset(1)
+        e.add_ego("ego", "south_1", 100.0, twin=False)
+        with pytest.raises(SumoSessionError, match="no SUMO twin"):
+            e.add_vehicle("other", ["south"], 0, 10.0)
+        with pytest.raises(SumoSessionError, match="no SUMO twin"):
+            e.configure_traffic(TrafficConfig(density=1.0))
+        with pytest.raises(SumoSessionError, match="no SUMO twin"):
+            e.configure_front_vehicle("ego", FrontVehicleConfig(start_probability=1.0))
+        with pytest.raises(SumoSessionError, match="no SUMO twin"):
+            e.add_ego("ego2", "south_0", 100.0)
+        s.reset(2)  # a new episode starts without it
+        e.add_vehicle("other", ["south"], 0, 10.0)
+
+
+@pytest.mark.parametrize(
+    ("task", "twin"),
+    [("LaneKeeping-v0", False), ("Navigation-v0", False), ("AdaptiveCruiseControl-v0", True)],
+)
+def test_envs_give_the_ego_a_twin_only_when_something_can_see_it(task: str, twin: bool) -> None:
+    env = gym.make(f"sumo_rl_drive/{task}")
+    try:
+        env.reset(seed=0)
+        env.step(env.action_space.sample())
+        unwrapped = env.unwrapped
+        assert unwrapped.config.solo is not twin  # type: ignore[attr-defined]
+        ids = unwrapped.session.engine.vehicle_ids()  # type: ignore[attr-defined]
+        assert ("ego" in ids) is twin
+    finally:
+        env.close()
