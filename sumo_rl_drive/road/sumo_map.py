@@ -11,14 +11,16 @@ from __future__ import annotations
 import math
 import os
 from bisect import bisect_right
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import cast
+from typing import Literal, cast
 
 import numpy as np
 from numpy.typing import NDArray
 
+from sumo_rl_drive.jit import njit
 from sumo_rl_drive.road.base import FloatArray, Lane, LanePose, RoadMap
 from sumo_rl_drive.sim.netfile import resolve_network
 
@@ -292,7 +294,18 @@ class SumoRoadMap(RoadMap):
         b = self._block(self._cell(x, y))
         if b is None:
             return None
-        # the projection of _project, on the cell's contiguous arrays (no fancy indexing)
+        use_z = z is not None and not (b.flat and abs(z) < LEVEL_TOLERANCE - 0.5)
+        kernel = _NEAREST if _NEAREST is not None else _nearest_kernel()
+        if kernel:
+            k, tk, fxk, fyk, d = kernel(
+                b.p0x, b.p0y, b.p0z, b.dz, b.ux, b.uy, b.length, b.yaw,
+                x, y, 0.0 if yaw is None else yaw, yaw is not None, 0.0 if z is None else z, use_z,
+            )  # fmt: skip
+            if k < 0:
+                return None
+            if prefer is None or not b.internal[k] or prefer not in self._lane_no:
+                return self._pose_at(b, k, tk, fxk, fyk, d, yaw)
+        # numpy: the same projection (the compiled kernel's twin), and the junction preference
         dx = x - b.p0x
         dy = y - b.p0y
         t = dx * b.ux + dy * b.uy
@@ -302,7 +315,8 @@ class SumoRoadMap(RoadMap):
         fy = dy - t * b.uy
         dist = np.hypot(fx, fy)
         ok: NDArray[np.bool_] | None = None
-        if z is not None and not (b.flat and abs(z) < LEVEL_TOLERANCE - 0.5):
+        if use_z:
+            assert z is not None
             ok = np.abs(b.p0z + (t / b.length) * b.dz - z) < LEVEL_TOLERANCE
         if yaw is not None:
             ahead = np.cos(b.yaw - yaw) > 0.0
@@ -320,14 +334,20 @@ class SumoRoadMap(RoadMap):
             mine &= score <= score[k] + PREFER_SLACK
             if mine.any():
                 k = int(np.argmin(np.where(mine, score, np.inf)))
+        return self._pose_at(b, k, float(t[k]), float(fx[k]), float(fy[k]), float(dist[k]), yaw)
+
+    def _pose_at(
+        self, b: _CellBlock, k: int, t: float, fx: float, fy: float, d: float, yaw: float | None
+    ) -> LanePose:
+        """The LanePose of candidate ``k`` of cell block ``b``, projected at ``t`` [m along the
+        segment] with foot-to-point vector (fx, fy) and distance ``d`` [m]."""
         best = int(b.seg[k])
-        d = float(dist[k])
-        cross = float(b.ux[k]) * float(fy[k]) - float(b.uy[k]) * float(fx[k])
+        cross = float(b.ux[k]) * fy - float(b.uy[k]) * fx
         lateral = d if cross > 0.0 else (-d if cross < 0.0 else 0.0)
         lane_yaw = float(b.yaw[k])
         return LanePose(
             lane=self._lane_ids[b.lane[k]],
-            s=float(self._s0[best] + t[k]),
+            s=float(self._s0[best] + t),
             offset=lateral,
             heading_error=0.0 if yaw is None else (yaw - lane_yaw + math.pi) % _TWO_PI - math.pi,
             lane_yaw=lane_yaw,
@@ -506,3 +526,60 @@ def _cumulative(shape: FloatArray) -> FloatArray:
 def _cached(path: str, mtime_ns: int) -> SumoRoadMap:
     del mtime_ns  # part of the cache key only
     return SumoRoadMap.read(Path(path))
+
+
+def _nearest_loop(
+    p0x: FloatArray,
+    p0y: FloatArray,
+    p0z: FloatArray,
+    dz: FloatArray,
+    ux: FloatArray,
+    uy: FloatArray,
+    length: FloatArray,
+    seg_yaw: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    use_yaw: bool,
+    z: float,
+    use_z: bool,
+) -> tuple[int, float, float, float, float]:
+    """The nearest segment of a cell block that passes the level and direction tests, as
+    ``SumoRoadMap.locate``'s numpy code finds it (the first of equal distances): its index
+    (-1 for none), projection parameter [m], foot-to-point vector (fx, fy) and distance [m].
+    Compiled with numba (see :mod:`sumo_rl_drive.jit`); never run as Python."""
+    best = -1
+    best_d = math.inf
+    best_t = best_fx = best_fy = 0.0
+    for i in range(p0x.shape[0]):
+        dx = x - p0x[i]
+        dy = y - p0y[i]
+        t = dx * ux[i] + dy * uy[i]
+        if t < 0.0:
+            t = 0.0
+        if t > length[i]:
+            t = length[i]
+        if use_z and not abs(p0z[i] + (t / length[i]) * dz[i] - z) < LEVEL_TOLERANCE:
+            continue
+        if use_yaw and not math.cos(seg_yaw[i] - yaw) > 0.0:
+            continue
+        fx = dx - t * ux[i]
+        fy = dy - t * uy[i]
+        d = math.hypot(fx, fy)
+        if d < best_d:
+            best, best_d, best_t, best_fx, best_fy = i, d, t, fx, fy
+    return best, best_t, best_fx, best_fy, best_d
+
+
+_Kernel = Callable[..., tuple[int, float, float, float, float]]
+_NEAREST: _Kernel | Literal[False] | None = None
+
+
+def _nearest_kernel() -> _Kernel | Literal[False]:
+    """The compiled :func:`_nearest_loop`, or False without numba (then numpy runs)."""
+    global _NEAREST
+    if _NEAREST is not None:
+        return _NEAREST
+    kernel: _Kernel | Literal[False] = njit(_nearest_loop) or False
+    _NEAREST = kernel
+    return kernel

@@ -21,11 +21,11 @@ See ``docs/vehicle.md`` for the equations.
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import Any
 
+from sumo_rl_drive.jit import njit
 from sumo_rl_drive.vehicle.config import VehicleParams
 from sumo_rl_drive.vehicle.geometry import Box2D
 
@@ -489,19 +489,6 @@ def _integrate(
     return x, y, yaw, u, v, r, delta, ax, sum_ax / n, sum_ay / n
 
 
-def _compiled(fn: Callable[..., Any]) -> Callable[..., Any]:
-    """``fn`` compiled with numba when it is installed (and ``SUMO_RL_DRIVE_JIT`` is not 0),
-    else ``fn`` itself. Compiled and pure-Python integration give bit-identical states
-    (tested), so the choice changes speed, never results."""
-    if os.environ.get("SUMO_RL_DRIVE_JIT", "1") == "0":
-        return fn
-    try:
-        import numba
-    except ImportError:
-        return fn
-    return cast(Callable[..., Any], numba.njit(cache=True, fastmath=False)(fn))
-
-
 _INTEGRATE: Callable[..., Any] | None = None  # resolved at the first step (no import-time JIT)
 
 
@@ -510,7 +497,7 @@ def integrator() -> Callable[..., Any]:
     (loaded from numba's on-disk cache after the first compilation), else :func:`_integrate`."""
     global _INTEGRATE
     if _INTEGRATE is None:
-        _INTEGRATE = _compiled(_integrate)
+        _INTEGRATE = njit(_integrate) or _integrate
     return _INTEGRATE
 
 

@@ -228,3 +228,26 @@ def test_sampled_curvature_is_numpys_interpolation_of_the_profile(eight: SumoRoa
         grid, values = eight._curvature_profile(lane.id, 20.0)
         for s in [-1.0, 0.0, lane.length, lane.length + 1.0, *rng.uniform(0.0, lane.length, 10)]:
             assert eight.curvature(lane.id, float(s)) == float(np.interp(s, grid, values))
+
+
+@pytest.mark.parametrize("name", ["highway_eight", "rural_junctions"])
+def test_compiled_locate_agrees_with_numpy(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """With numba, locate runs a compiled loop; its poses must equal the numpy path's."""
+    from sumo_rl_drive.road import sumo_map
+
+    if not sumo_map._nearest_kernel():
+        pytest.skip("numba is not installed or SUMO_RL_DRIVE_JIT=0: only numpy runs")
+    road = SumoRoadMap.from_network(name)
+    rng = np.random.default_rng(4)
+    lanes = list(road.lanes)
+    queries = [
+        (x, y, yaw, z, lanes[int(rng.integers(len(lanes)))] if i % 2 else None)
+        for i, (x, y, yaw, z) in enumerate(_random_poses(road, 600, seed=5))
+    ]
+    compiled = [road.locate(x, y, yaw=yaw, z=z, prefer=p) for x, y, yaw, z, p in queries]
+    compiled += [road.locate(x, y) for x, y, _, _, _ in queries[:100]]
+    monkeypatch.setattr(sumo_map, "_NEAREST", False)
+    plain = [road.locate(x, y, yaw=yaw, z=z, prefer=p) for x, y, yaw, z, p in queries]
+    plain += [road.locate(x, y) for x, y, _, _, _ in queries[:100]]
+    assert compiled == plain
+    assert sum(p is None for p in plain) < len(plain) // 4
