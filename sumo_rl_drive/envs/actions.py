@@ -11,6 +11,7 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from gymnasium import spaces
@@ -42,13 +43,22 @@ class ActionSpec:
         for c in self.channels:
             if c not in ("throttle", "steer"):
                 raise ValueError(f"unknown control channel {c!r} (throttle, steer)")
+        if len(self.channels) == 2 and self.channels != ("throttle", "steer"):
+            raise ValueError(f"channels {self.channels} must be in the order (throttle, steer)")
 
-    @property
+    @cached_property
     def table(self) -> np.ndarray:
-        """The increments of each discrete action, (n_actions, n_channels)."""
-        return np.array(
+        """The increments of each discrete action, (n_actions, n_channels) (read-only)."""
+        table = np.array(
             list(itertools.product(self.increments, repeat=len(self.channels))), dtype=np.float64
         )
+        table.flags.writeable = False
+        return table
+
+    @cached_property
+    def _rows(self) -> list[list[float]]:
+        rows: list[list[float]] = self.table.tolist()
+        return rows
 
     def space(self) -> spaces.Space:
         if self.discrete:
@@ -63,15 +73,20 @@ class ActionSpec:
             InvalidActionError: NaN, out of range, wrong shape or type; the message says which.
         """
         values = self._decode(action, current, where)
-        throttle, steer = current.throttle, current.steer
-        for c, v in zip(self.channels, values, strict=True):
-            if c == "throttle":
-                throttle = v
-            else:
-                steer = v
-        return Controls(throttle, steer)
+        if len(values) == 2:
+            return Controls(values[0], values[1])  # channels ("throttle", "steer")
+        if self.channels[0] == "throttle":
+            return Controls(values[0], current.steer)
+        return Controls(current.throttle, values[0])
 
     def _decode(self, action: object, current: Controls, where: str) -> list[float]:
+        n = len(self.channels)
+        if not self.discrete and (
+            type(action) is np.ndarray and action.shape == (n,) and action.dtype.kind == "f"
+        ):
+            values = action.tolist()  # the common case: a float array of the right shape
+            if all(-1.0 - 1e-6 <= v <= 1.0 + 1e-6 for v in values):  # False for NaN too
+                return [min(max(v, -1.0), 1.0) for v in values]
         ctx = f" for {where}" if where else ""
         if self.discrete:
             n = len(self.increments) ** len(self.channels)
@@ -83,16 +98,11 @@ class ActionSpec:
                 ) from None
             if not 0 <= index < n or float(np.asarray(action).item()) != index:
                 raise InvalidActionError(f"action {action!r}{ctx} is not in Discrete({n})")
-            inc = self.table[index]
+            inc = self._rows[index]
             cur = {"throttle": current.throttle, "steer": current.steer}
             return [
                 min(max(cur[c] + d, -1.0), 1.0) for c, d in zip(self.channels, inc, strict=True)
             ]
-        n = len(self.channels)
-        if type(action) is np.ndarray and action.shape == (n,) and action.dtype.kind == "f":
-            values = action.tolist()  # the common case: a float array of the right shape
-            if all(-1.0 - 1e-6 <= v <= 1.0 + 1e-6 for v in values):  # False for NaN too
-                return [min(max(v, -1.0), 1.0) for v in values]
         try:
             arr = np.asarray(action, dtype=np.float64).reshape(-1)
         except (TypeError, ValueError):
