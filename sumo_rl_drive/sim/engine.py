@@ -325,12 +325,12 @@ class SumoEngine:
             obstacles = self.obstacles.get(vid)
             out[vid] = EgoReport(
                 vid=vid,
-                neighbours=self.nearby(vid, radius),
+                neighbours=self.neighbours.query(vid, radius),
                 leader=leader_t,
                 leader_speed=float(veh.getSpeed(leader_t[0])) if leader_t else 0.0,
                 front_present=bool(front and front.present),
-                obstacles=tuple(obstacles.obstacles()) if obstacles else (),
-                sumo_collisions=tuple(hits.get(vid, ())),
+                obstacles=obstacles.obstacles() if obstacles and obstacles.active else (),
+                sumo_collisions=tuple(hits[vid]) if vid in hits else (),
             )
         return EgoStep(report, out)
 
@@ -403,24 +403,29 @@ class SumoEngine:
         """Advance one step and update traffic, front vehicles and obstacles."""
         api = self.api
         api.simulationStep()
-        teleports = api.simulation.getStartingTeleportNumber()
-        collisions = tuple((c.collider, c.victim, c.type) for c in api.simulation.getCollisions())
-        arrived = tuple(api.simulation.getArrivedIDList())
-        self.traffic.after_step(arrived)
-        controllers: list[FrontVehicle | Obstacles] = [
-            *self.front.values(),
-            *self.obstacles.values(),
-        ]
-        busy = [c for c in controllers if c.busy]
-        if busy:
-            alive = set(api.vehicle.getIDList())  # one listing for every controller
-            for controller in busy:
-                controller.after_step(alive)
+        sim = api.simulation
+        teleports = sim.getStartingTeleportNumber()
+        raw = sim.getCollisions()
+        collisions = tuple((c.collider, c.victim, c.type) for c in raw) if raw else ()
+        arrived = tuple(sim.getArrivedIDList())
+        traffic = self._traffic
+        assert traffic is not None
+        traffic.after_step(arrived)
+        if self.front or self.obstacles:
+            controllers: list[FrontVehicle | Obstacles] = [
+                *self.front.values(),
+                *self.obstacles.values(),
+            ]
+            busy = [c for c in controllers if c.busy]
+            if busy:
+                alive = set(api.vehicle.getIDList())  # one listing for every controller
+                for controller in busy:
+                    controller.after_step(alive)
         c = self.counters
         c.steps += 1
         c.teleports += teleports
         c.collisions += len(collisions)
-        return StepReport(api.simulation.getTime(), teleports, collisions, arrived)
+        return StepReport(sim.getTime(), teleports, collisions, arrived)
 
     def run(self, steps: int) -> EpisodeCounters:
         """Advance ``steps`` steps; returns the episode counters."""

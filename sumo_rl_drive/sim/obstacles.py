@@ -56,8 +56,9 @@ class Obstacles:
         self.removed = 0
         self._counter = 0
 
-    def obstacles(self) -> list[Obstacle]:
-        return [self.active[k] for k in sorted(self.active)]
+    def obstacles(self) -> tuple[Obstacle, ...]:
+        """The active obstacles, ordered by id."""
+        return tuple(self.active[k] for k in sorted(self.active))
 
     @property
     def busy(self) -> bool:

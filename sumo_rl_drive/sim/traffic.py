@@ -85,6 +85,8 @@ class BackgroundTraffic:
     # ------------------------------------------------------------------ per step
     def after_step(self, arrived: tuple[str, ...]) -> None:
         """Book-keeping after a simulation step: drop arrived vehicles, extend routes, top up."""
+        if not self.ids and self.config.empty:
+            return  # no traffic, none to come
         for vid in arrived:
             if vid in self.ids:
                 self.ids.discard(vid)
