@@ -475,10 +475,18 @@ class SumoRoadMap(RoadMap):
     def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
         pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         out = np.zeros(len(pts), dtype=bool)
+        kernel = _WITHIN if _WITHIN is not None else _within_kernel()
         for i, (x, y) in enumerate(pts.tolist()):
             cell = self._cell(x, y)
             b = self._block(cell)
-            if b is not None:
+            if b is not None and kernel:
+                use_z = z is not None and not (b.flat and abs(z) < LEVEL_TOLERANCE - 0.5)
+                zz = 0.0 if z is None else z
+                args = (b.p0x, b.p0y, b.p0z, b.dz, b.ux, b.uy, b.length, b.reach)
+                if kernel(*args, x, y, zz, use_z):
+                    out[i] = True
+                    continue
+            elif b is not None:
                 t, _, dist = self._project(b.seg, x, y)
                 inside = dist <= b.reach
                 level = self._level_ok(b.seg, t, z, cell)
@@ -582,4 +590,48 @@ def _nearest_kernel() -> _Kernel | Literal[False]:
         return _NEAREST
     kernel: _Kernel | Literal[False] = njit(_nearest_loop) or False
     _NEAREST = kernel
+    return kernel
+
+
+def _within_loop(
+    p0x: FloatArray,
+    p0y: FloatArray,
+    p0z: FloatArray,
+    dz: FloatArray,
+    ux: FloatArray,
+    uy: FloatArray,
+    length: FloatArray,
+    reach: FloatArray,
+    x: float,
+    y: float,
+    z: float,
+    use_z: bool,
+) -> bool:
+    """Whether (x, y) lies within ``reach`` of a segment of a cell block on the level of ``z``
+    (``SumoRoadMap.on_road``'s numpy test, compiled with numba; never run as Python)."""
+    for i in range(p0x.shape[0]):
+        dx = x - p0x[i]
+        dy = y - p0y[i]
+        t = dx * ux[i] + dy * uy[i]
+        if t < 0.0:
+            t = 0.0
+        if t > length[i]:
+            t = length[i]
+        if math.hypot(dx - t * ux[i], dy - t * uy[i]) <= reach[i] and (
+            not use_z or abs(p0z[i] + (t / length[i]) * dz[i] - z) < LEVEL_TOLERANCE
+        ):
+            return True
+    return False
+
+
+_WITHIN: Callable[..., bool] | Literal[False] | None = None
+
+
+def _within_kernel() -> Callable[..., bool] | Literal[False]:
+    """The compiled :func:`_within_loop`, or False without numba (then numpy runs)."""
+    global _WITHIN
+    if _WITHIN is not None:
+        return _WITHIN
+    kernel: Callable[..., bool] | Literal[False] = njit(_within_loop) or False
+    _WITHIN = kernel
     return kernel

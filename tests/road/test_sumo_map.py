@@ -251,3 +251,20 @@ def test_compiled_locate_agrees_with_numpy(name: str, monkeypatch: pytest.Monkey
     plain += [road.locate(x, y) for x, y, _, _, _ in queries[:100]]
     assert compiled == plain
     assert sum(p is None for p in plain) < len(plain) // 4
+
+
+@pytest.mark.parametrize("name", ["highway_eight", "rural_junctions"])
+def test_compiled_on_road_agrees_with_numpy(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    from sumo_rl_drive.road import sumo_map
+
+    if not sumo_map._within_kernel():
+        pytest.skip("numba is not installed or SUMO_RL_DRIVE_JIT=0: only numpy runs")
+    road = SumoRoadMap.from_network(name)
+    poses = _random_poses(road, 2000, seed=6)
+    xy = np.array([(x, y) for x, y, _, _ in poses])
+    zs = [z for _, _, _, z in poses]
+    compiled = [road.on_road(xy, z).tolist() for z in (None, 0.0, max(zs))]
+    monkeypatch.setattr(sumo_map, "_WITHIN", False)
+    plain = [road.on_road(xy, z).tolist() for z in (None, 0.0, max(zs))]
+    assert compiled == plain
+    assert 0 < sum(plain[0]) < len(xy)
