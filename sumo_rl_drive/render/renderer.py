@@ -24,7 +24,7 @@ the ego's level.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import IntEnum
 
@@ -32,6 +32,7 @@ import cv2
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from sumo_rl_drive.jit import njit
 from sumo_rl_drive.render.palette import GRAY, RGB, GrayPalette, RgbPalette
 from sumo_rl_drive.render.static_layer import (
     RAISED_MIN_Z,
@@ -54,8 +55,6 @@ EgoPose = Sequence[float]
 """(x [m], y [m], yaw [rad, CCW from +x]) or (x, y, yaw, z [m]) of the ego body centre."""
 
 _ONE = float(1 << SHIFT)
-_FORWARD = np.array([1.0, 1.0, -1.0, -1.0])  # corner order: front-right, front-left,
-_LEFT = np.array([-1.0, 1.0, 1.0, -1.0])  # rear-left, rear-right (as Box2D.corners)
 DEFAULT_EGO_SIZE = (4.72, 1.85)  # VehicleConfig's default body length, width [m]
 MARKING_WIDTH_RGB = 0.15  # painted line width in frames [m] (at least 1 px)
 RAIL_WIDTH_RGB = 0.4  # guard-rail line width in frames [m] (at least 2 px)
@@ -195,42 +194,75 @@ def _pose(ego_pose: EgoPose) -> tuple[float, float, float, float]:
     return float(x), float(y), float(yaw), 0.0
 
 
-def _corner_basis() -> FloatArray:
-    """(28, 3) constants K such that the corner pixels of N boxes are
-    ``q @ (K @ M.T).reshape(7, 8)`` with ``q = [x, y, hl cos, hl sin, hw cos, hw sin, 1]`` per
-    box (hl, hw: half length and width) and ``M`` the 2 x 3 world-to-pixel matrix: the columns
-    of M.T are (A[:, 0], A[:, 1], b), so each term picks one of them with a sign."""
-    k = np.zeros((7, 4, 3))
-    k[0, :, 0] = 1.0  # x * A[:, 0]
-    k[1, :, 1] = 1.0  # y * A[:, 1]
-    k[2, :, 0] = _FORWARD  # forward axis (cos, sin) * hl
-    k[3, :, 1] = _FORWARD
-    k[4, :, 1] = _LEFT  # left axis (-sin, cos) * hw
-    k[5, :, 0] = -_LEFT
-    k[6, :, 2] = 1.0  # translation b
-    return k.reshape(28, 3)
+def _box_corners(
+    data: FloatArray,
+    a11: float,
+    a12: float,
+    b1: float,
+    a21: float,
+    a22: float,
+    b2: float,
+    scale: float,
+) -> FloatArray:
+    """Corner pixels (N, 4, 2) [px, times ``scale``] of the boxes in ``data`` (N, >= 5:
+    x, y, yaw, length, width) through the world-to-pixel map ``[col, row] = A [x, y] + b``,
+    corners front-right, front-left, rear-left, rear-right (as ``Box2D.corners``).
+
+    One explicit formula per corner, the same with numba (see :mod:`sumo_rl_drive.jit`) and in
+    Python, so both give the same pixels."""
+    n = data.shape[0]
+    out = np.empty((n, 4, 2), dtype=np.float64)
+    for i in range(n):
+        x = data[i, 0]
+        y = data[i, 1]
+        c = math.cos(data[i, 2])
+        s = math.sin(data[i, 2])
+        hl = 0.5 * data[i, 3]
+        hw = 0.5 * data[i, 4]
+        fx, fy = hl * c, hl * s  # half the body along its axis
+        lx, ly = -hw * s, hw * c  # half the body to its left
+        for k in range(4):
+            f = 1.0 if k < 2 else -1.0  # front, front, rear, rear
+            g = -1.0 if k == 0 or k == 3 else 1.0  # right, left, left, right
+            wx = x + f * fx + g * lx
+            wy = y + f * fy + g * ly
+            out[i, k, 0] = (a11 * wx + a12 * wy + b1) * scale
+            out[i, k, 1] = (a21 * wx + a22 * wy + b2) * scale
+    return out
 
 
-_BASIS = _corner_basis()
+_BOX_CORNERS: Callable[..., FloatArray] | None = None
 
 
 def _box_pixels(data: FloatArray, m: NDArray[np.float64], scale: float = 1.0) -> FloatArray:
     """Corner pixels (N, 4, 2) [px, times ``scale``] of the boxes in ``data`` (N, >= 5:
     x, y, yaw, length, width) through the world-to-pixel matrix ``m`` (2 x 3), corners
     front-right, front-left, rear-left, rear-right."""
-    n = data.shape[0]
-    q = np.empty((n, 7), dtype=np.float64)
-    q[:, 0:2] = data[:, 0:2]
-    yaw = data[:, 2]
-    half = 0.5 * data[:, 3:5]
-    cos, sin = np.cos(yaw), np.sin(yaw)
-    np.multiply(half[:, 0], cos, out=q[:, 2])
-    np.multiply(half[:, 0], sin, out=q[:, 3])
-    np.multiply(half[:, 1], cos, out=q[:, 4])
-    np.multiply(half[:, 1], sin, out=q[:, 5])
-    q[:, 6] = 1.0
-    weights = (_BASIS @ (m.T * scale)).reshape(7, 8)
-    corners: FloatArray = (q @ weights).reshape(n, 4, 2)
+    return _corners_px(
+        data,
+        float(m[0, 0]), float(m[0, 1]), float(m[0, 2]),
+        float(m[1, 0]), float(m[1, 1]), float(m[1, 2]),
+        float(scale),
+    )  # fmt: skip
+
+
+def _corners_px(
+    data: FloatArray,
+    a11: float,
+    a12: float,
+    b1: float,
+    a21: float,
+    a22: float,
+    b2: float,
+    scale: float,
+) -> FloatArray:
+    """:func:`_box_corners`, compiled at the first call when numba is available."""
+    global _BOX_CORNERS
+    if _BOX_CORNERS is None:
+        _BOX_CORNERS = njit(_box_corners) or _box_corners
+    corners: FloatArray = _BOX_CORNERS(
+        np.ascontiguousarray(data, dtype=np.float64), a11, a12, b1, a21, a22, b2, scale
+    )
     return corners
 
 
@@ -371,8 +403,7 @@ class TopDownRenderer:
         )
         v = _as_vehicles(vehicles)
         if v is not None:
-            m = np.array(((a11, a12, b1), (a21, a22, b2)))
-            corners = _box_pixels(v.data, m, _ONE)
+            corners = _corners_px(v.data, a11, a12, b1, a21, a22, b2, _ONE)
             fixed = np.rint(corners).astype(np.int32)
             # culling costs more than drawing a few boxes off the image (OpenCV clips them)
             shown = _visible(corners, w, h, _ONE) if len(v) > CULL_ABOVE else None
@@ -400,8 +431,8 @@ class TopDownRenderer:
         polys = fixed if which is None else fixed[which]
         if v.has_kind:
             kinds = v.data[:, 6] if which is None else v.data[which, 6]
-            gray = self.gray
-            shades = np.where(kinds != 0, gray.obstacle, gray.vehicle).tolist()
+            obstacle, vehicle = self.gray.obstacle, self.gray.vehicle
+            shades = [obstacle if k != 0 else vehicle for k in kinds.tolist()]
             for poly, shade in zip(polys, shades, strict=True):
                 cv2.fillConvexPoly(img, poly, shade, cv2.LINE_8, SHIFT)
         else:

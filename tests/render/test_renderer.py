@@ -355,3 +355,31 @@ def test_frame_shows_the_own_level_on_top(
     ppm, cx, cy = VIEW.fit(480, 480)
     ahead = rgb[round(cy - 8.0 * ppm) - 20 : round(cy - 8.0 * ppm) + 20, round(cx)]
     assert (ahead == np.array(surface, dtype=np.uint8)).all(axis=1).all()
+
+
+def test_box_corner_pixels_compiled_python_and_geometry_agree() -> None:
+    """The corner pixels of vehicle boxes: the numba-compiled loop and the same loop in Python
+    give identical numbers, and both are Box2D's corners through the affine map."""
+    from sumo_rl_drive.render import renderer as r
+    from sumo_rl_drive.vehicle.geometry import Box2D
+
+    rng = np.random.default_rng(8)
+    data = np.column_stack(
+        [
+            rng.uniform(-500.0, 500.0, 200),
+            rng.uniform(-500.0, 500.0, 200),
+            rng.uniform(-math.pi, math.pi, 200),
+            rng.uniform(1.0, 12.0, 200),
+            rng.uniform(0.5, 3.0, 200),
+        ]
+    )
+    a = (2.1, -0.4, 42.0, 0.4, 2.1, -7.5)
+    compiled = r._corners_px(data, *a, 16.0)
+    python = r._box_corners(data, *a, 16.0)
+    assert np.array_equal(compiled, python)
+    for row, got in zip(data, python, strict=True):
+        corners = Box2D(*row).corners()  # front-right, front-left, rear-left, rear-right
+        want = (
+            np.column_stack([corners @ [a[0], a[1]] + a[2], corners @ [a[3], a[4]] + a[5]]) * 16.0
+        )
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-8)
