@@ -11,7 +11,7 @@ import statistics
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -335,3 +335,70 @@ def bench_highway_env(steps: int = 200, seed: int = 0) -> PeerBenchRow | None:
     return PeerBenchRow(
         "highway-env highway-fast-v0 (84x84x4 grayscale)", steps / step_time, seconds
     )
+
+
+@dataclass(frozen=True)
+class PeerComparison:
+    """Our envs against the peer, measured in interleaved rounds (peer, then every env, per
+    round), so that a slow spell of the machine hits both sides alike.
+
+    Attributes:
+        envs: per task, the round with the median step time.
+        peer: the peer's round with the median throughput, or None when it is not installed.
+        env_rounds: per task, steps/s of every round.
+        peer_rounds: the peer's steps/s of every round.
+    """
+
+    envs: list[EnvBenchRow]
+    peer: PeerBenchRow | None
+    env_rounds: dict[str, list[float]]
+    peer_rounds: list[float]
+
+    def ratios(self, task: str) -> list[float]:
+        """Simulated seconds per second of ``task`` over the peer's, round by round."""
+        if self.peer is None:
+            return []
+        step_s = self.peer.step_seconds
+        return [
+            0.1 * ours / (peer * step_s)
+            for ours, peer in zip(self.env_rounds[task], self.peer_rounds, strict=True)
+        ]
+
+    def median_ratio(self, task: str) -> float:
+        """The median over the rounds of :meth:`ratios` (NaN without the peer)."""
+        r = self.ratios(task)
+        return statistics.median(r) if r else float("nan")
+
+
+def bench_against_peer(
+    tasks: list[str], steps: int = 3000, rounds: int = 3, peer: bool = True
+) -> PeerComparison:
+    """Time every task (and highway-env's ``highway-fast-v0`` when ``peer`` and installed)
+    ``rounds`` times, interleaved; round ``r`` uses seed ``r``."""
+    if rounds < 1:
+        raise ValueError(f"rounds must be >= 1, got {rounds}")
+    per_task: dict[str, list[EnvBenchRow]] = {t: [] for t in tasks}
+    peers: list[PeerBenchRow] = []
+    for r in range(rounds):
+        if peer:
+            got = bench_highway_env(seed=r)
+            if got is not None:
+                peers.append(got)
+        for t in tasks:
+            per_task[t].append(bench_env(t, steps=steps, seed=r))
+    envs = [_median_row(per_task[t], key=lambda row: row.step_us) for t in tasks]
+    return PeerComparison(
+        envs=envs,
+        peer=_median_row(peers, key=lambda row: row.steps_per_s) if peers else None,
+        env_rounds={t: [row.steps_per_s for row in per_task[t]] for t in tasks},
+        peer_rounds=[row.steps_per_s for row in peers],
+    )
+
+
+_Row = TypeVar("_Row")
+
+
+def _median_row(rows: list[_Row], key: Callable[[_Row], float]) -> _Row:
+    """The row whose ``key`` is the median (the lower middle one for an even count)."""
+    ordered = sorted(rows, key=key)
+    return ordered[(len(ordered) - 1) // 2]

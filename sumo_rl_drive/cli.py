@@ -35,13 +35,19 @@ def _cmd_networks_render(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.bench import bench_env, bench_reset_options, bench_sim
+    from sumo_rl_drive.bench import bench_against_peer, bench_reset_options, bench_sim
     from sumo_rl_drive.sim import TrafficConfig
 
     results: dict[str, object] = {}
     if args.tasks:
-        env_rows = [bench_env(t, steps=args.steps) for t in args.tasks]
-        et = Table(title="environments, random actions (one process; resets timed apart)")
+        comparison = bench_against_peer(
+            list(args.tasks), steps=args.steps, rounds=args.rounds, peer=args.peers
+        )
+        env_rows = comparison.envs
+        et = Table(
+            title=f"environments, random actions (one process; resets timed apart; median of "
+            f"{args.rounds} rounds)"
+        )
         for col in (
             "task", "steps/s", "step [µs]", "reset [ms]", "libsumo floor [µs]", "× floor",
         ):  # fmt: skip
@@ -53,33 +59,42 @@ def _cmd_bench(args: argparse.Namespace) -> int:
                 f"{row.reset_ms:.1f}", f"{row.floor_step_us:.0f}", f"{d['vs_floor']:.1f}",
             )  # fmt: skip
         console.print(et)
-        results["envs"] = [r.as_dict() for r in env_rows]
-        if args.peers:
-            from sumo_rl_drive.bench import bench_highway_env
-
-            peer = bench_highway_env()
-            if peer is None:
-                console.print("highway-env not installed (pip extra 'peers'): no peer comparison")
-            else:
-                pt = Table(title="simulated seconds per wall-clock second (same run)")
-                for col in ("env", "steps/s", "s per step", "sim s / s", "ours ÷ peer"):
-                    pt.add_column(col, justify="right")
+        results["envs"] = [
+            {**r.as_dict(), "rounds_steps_per_s": comparison.env_rounds[r.task]} for r in env_rows
+        ]
+        peer = comparison.peer
+        if args.peers and peer is None:
+            console.print("highway-env not installed (pip extra 'peers'): no peer comparison")
+        elif peer is not None:
+            pt = Table(
+                title="simulated seconds per wall-clock second (rounds interleaved with the peer)"
+            )
+            for col in (
+                "env", "steps/s", "s per step", "sim s / s", "ours ÷ peer", "per round",
+            ):  # fmt: skip
+                pt.add_column(col, justify="right")
+            rounds = " ".join(f"{v:.1f}" for v in comparison.peer_rounds)
+            pt.add_row(
+                peer.name, f"{peer.steps_per_s:.1f}", f"{peer.step_seconds:g}",
+                f"{peer.sim_seconds_per_s:.1f}", "1.0", rounds,
+            )  # fmt: skip
+            for row in env_rows:
+                ours = row.steps_per_s * 0.1
+                ratios = comparison.ratios(row.task)
                 pt.add_row(
-                    peer.name, f"{peer.steps_per_s:.1f}", f"{peer.step_seconds:g}",
-                    f"{peer.sim_seconds_per_s:.1f}", "1.0",
+                    row.task, f"{row.steps_per_s:,.0f}", "0.1", f"{ours:.0f}",
+                    f"{comparison.median_ratio(row.task):.1f}",
+                    " ".join(f"{r:.1f}" for r in ratios),
                 )  # fmt: skip
-                for row in env_rows:
-                    ours = row.steps_per_s * 0.1
-                    pt.add_row(
-                        row.task, f"{row.steps_per_s:,.0f}", "0.1", f"{ours:.0f}",
-                        f"{ours / peer.sim_seconds_per_s:.1f}",
-                    )  # fmt: skip
-                console.print(pt)
-                results["peers"] = {
-                    "name": peer.name,
-                    "steps_per_s": peer.steps_per_s,
-                    "sim_seconds_per_s": peer.sim_seconds_per_s,
-                }
+            console.print(pt)
+            results["peers"] = {
+                "name": peer.name,
+                "steps_per_s": peer.steps_per_s,
+                "sim_seconds_per_s": peer.sim_seconds_per_s,
+                "rounds_steps_per_s": comparison.peer_rounds,
+                "ratio_median": {r.task: comparison.median_ratio(r.task) for r in env_rows},
+                "ratio_rounds": {r.task: comparison.ratios(r.task) for r in env_rows},
+            }
 
     if args.reset_options:
         opts = bench_reset_options(tuple(args.maps))
@@ -253,6 +268,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--resets", type=int, default=30)
     bench.add_argument("--steps", type=int, default=3000)
+    bench.add_argument(
+        "--rounds",
+        type=int,
+        default=3,
+        help="times every env (and the peer) is measured, interleaved; the median is shown",
+    )
     bench.add_argument("--density", type=float, default=2.0, help="traffic [veh/km/lane]")
     bench.add_argument("--json", help="also write the results to this JSON file")
     bench.add_argument(

@@ -29,13 +29,20 @@ def test_bench_writes_json(tmp_path: Path) -> None:
             "50",
             "--tasks",
             "LaneKeeping-v0",
+            "--rounds",
+            "2",
+            "--no-peers",
+            "--no-render",
             "--json",
             str(out),
         ]
     )
     assert rc == 0
-    rows = json.loads(out.read_text())
-    rows = rows["sim"]
+    results = json.loads(out.read_text())
+    (env,) = results["envs"]
+    assert env["task"] == "LaneKeeping-v0" and len(env["rounds_steps_per_s"]) == 2
+    assert env["steps_per_s"] in env["rounds_steps_per_s"]  # the median round's
+    rows = results["sim"]
     assert rows[0]["network"] == "rural_junctions"
     assert rows[0]["reset_ms"] > 0 and rows[0]["vehicles"] == 16
 
@@ -43,3 +50,18 @@ def test_bench_writes_json(tmp_path: Path) -> None:
 def test_unknown_map_is_a_clear_error(capsys: object) -> None:
     assert main(["networks", "render", "no_such_map", "--output", "/tmp"]) == 2
     assert "network file not found: no_such_map" in capsys.readouterr().out  # type: ignore[attr-defined]
+
+
+def test_peer_ratios_are_per_round_and_the_median_row_is_a_real_round() -> None:
+    from sumo_rl_drive.bench import EnvBenchRow, PeerBenchRow, PeerComparison, _median_row
+
+    rows = [EnvBenchRow("T", 10, us, 1, 1.0, 5.0) for us in (200.0, 100.0, 400.0)]
+    assert _median_row(rows, key=lambda r: r.step_us).step_us == 200.0
+    peer = PeerBenchRow("peer", 50.0, 1.0)
+    comparison = PeerComparison(
+        envs=[rows[0]], peer=peer, env_rounds={"T": [5000.0, 10000.0, 2500.0]},
+        peer_rounds=[50.0, 100.0, 25.0],
+    )  # fmt: skip
+    # 0.1 s steps: 500 / 50, 1000 / 100, 250 / 25 simulated seconds per second
+    assert comparison.ratios("T") == [10.0, 10.0, 10.0]
+    assert comparison.median_ratio("T") == 10.0
