@@ -38,10 +38,6 @@ PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than
 _TWO_PI = 2 * math.pi
 
 
-def _wrap(a: NDArray[np.float64] | float) -> NDArray[np.float64] | float:
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
-
-
 @dataclass(frozen=True)
 class _CellBlock:
     """The segments indexed in one grid cell, each quantity in its own contiguous array."""
@@ -218,7 +214,6 @@ class SumoRoadMap(RoadMap):
         xs = np.concatenate([self._p0[:, 0], self._p1[:, 0]])
         ys = np.concatenate([self._p0[:, 1], self._p1[:, 1]])
         self._bounds = (float(xs.min()), float(ys.min()), float(xs.max()), float(ys.max()))
-        self._empty = np.zeros(0, dtype=np.int64)
 
     # ------------------------------------------------------------------ queries
     @property
@@ -229,9 +224,6 @@ class SumoRoadMap(RoadMap):
         ix = math.floor((x - self._origin[0]) / CELL)
         iy = math.floor((y - self._origin[1]) / CELL)
         return -1 if iy < 0 or iy >= self._ny or ix < 0 else ix * self._ny + iy
-
-    def _candidates(self, x: float, y: float) -> NDArray[np.int64]:
-        return self._grid.get(self._cell(x, y), self._empty)
 
     def _project(
         self, seg: NDArray[np.int64], x: float, y: float
@@ -341,17 +333,23 @@ class SumoRoadMap(RoadMap):
     ) -> LanePose:
         """The LanePose of candidate ``k`` of cell block ``b``, projected at ``t`` [m along the
         segment] with foot-to-point vector (fx, fy) and distance ``d`` [m]."""
-        best = int(b.seg[k])
         cross = float(b.ux[k]) * fy - float(b.uy[k]) * fx
         lateral = d if cross > 0.0 else (-d if cross < 0.0 else 0.0)
-        lane_yaw = float(b.yaw[k])
+        return self._lane_pose(int(b.seg[k]), t, lateral, d, yaw)
+
+    def _lane_pose(
+        self, seg: int, t: float, lateral: float, d: float, yaw: float | None
+    ) -> LanePose:
+        """The LanePose of a point projected onto segment ``seg`` at ``t`` [m along it], at
+        signed ``lateral`` offset and distance ``d`` [m]; heading error against ``yaw`` [rad]."""
+        lane_yaw = float(self._yaw[seg])
         return LanePose(
-            lane=self._lane_ids[b.lane[k]],
-            s=float(self._s0[best] + t),
+            lane=self._lane_ids[self._seg_lane[seg]],
+            s=float(self._s0[seg] + t),
             offset=lateral,
             heading_error=0.0 if yaw is None else (yaw - lane_yaw + math.pi) % _TWO_PI - math.pi,
             lane_yaw=lane_yaw,
-            width=float(self._seg_width[best]),
+            width=float(self._seg_width[seg]),
             distance=d,
         )
 
@@ -359,29 +357,8 @@ class SumoRoadMap(RoadMap):
         """The pose relative to one given lane (not the nearest one), clamped to its ends."""
         seg = self._lane_segments[self.lane(lane_id).id]
         t, lateral, dist = self._project(seg, x, y)
-        return self._pose(seg, int(np.argmin(dist)), t, lateral, dist, yaw)
-
-    def _pose(
-        self,
-        seg: NDArray[np.int64],
-        k: int,
-        t: FloatArray,
-        lateral: FloatArray,
-        dist: FloatArray,
-        yaw: float | None,
-    ) -> LanePose:
-        """The LanePose of candidate ``k`` of the projections onto segments ``seg``."""
-        best = int(seg[k])
-        lane_yaw = float(self._yaw[best])
-        return LanePose(
-            lane=self._lane_ids[self._seg_lane[best]],
-            s=float(self._s0[best] + t[k]),
-            offset=float(lateral[k]),
-            heading_error=float(_wrap(yaw - lane_yaw)) if yaw is not None else 0.0,
-            lane_yaw=lane_yaw,
-            width=float(self._seg_width[best]),
-            distance=float(dist[k]),
-        )
+        k = int(np.argmin(dist))
+        return self._lane_pose(int(seg[k]), float(t[k]), float(lateral[k]), float(dist[k]), yaw)
 
     def point_at(self, lane_id: str, s: float) -> tuple[float, float, float]:
         """The centre-line point ``s`` [m] along ``lane_id``, continuing onto the lane-following
