@@ -99,7 +99,7 @@ class SumoEngine:
         self.seeds = EpisodeSeeds(0)
         self.counters = EpisodeCounters()
         self._egos: tuple[str, ...] = ()
-        self._virtual: dict[str, tuple[str, float, float, float, float]] = {}
+        self._virtual: set[str] = set()  # egos without a SUMO twin, this episode
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
@@ -166,7 +166,7 @@ class SumoEngine:
         self.front = {}
         self.obstacles = {}
         self._egos = ()
-        self._virtual = {}
+        self._virtual = set()
         self.traffic.configure(self._traffic_config)
         self.traffic.reset(self.seeds.rng("traffic"), ())
 
@@ -185,9 +185,9 @@ class SumoEngine:
     # ------------------------------------------------------------------ configuration
     def configure_traffic(self, config: TrafficConfig) -> None:
         """Background traffic from now on (vehicles are added or dropped over the next steps)."""
-        self._traffic_config = config
         if not config.empty:
             self._refuse_with_virtual_egos("background traffic")
+        self._traffic_config = config
         self.traffic.configure(config)
 
     def populate_traffic(self) -> int:
@@ -270,7 +270,7 @@ class SumoEngine:
                     f"ego {vid!r} cannot be virtual (twin=False): other egos, background "
                     "traffic, a front vehicle or obstacles would have to see it"
                 )
-            self._virtual[vid] = (lane_id, pos, speed, length, width)
+            self._virtual.add(vid)
             return
         # minGap 0: getLeader gaps then start at the front bumper
         ensure_vtype(self.api, EGO_TYPE, length, width, (255, 255, 255, 255), min_gap=0.0)
@@ -281,11 +281,11 @@ class SumoEngine:
 
     def _refuse_with_virtual_egos(self, what: str) -> None:
         if self._virtual:
-            names = ", ".join(repr(v) for v in self._virtual)
+            names = ", ".join(repr(v) for v in sorted(self._virtual))
             raise SumoSessionError(
                 f"cannot add {what} this episode: ego {names} has no SUMO twin (added with "
-                "twin=False), so nothing in the simulation would see it; add the ego with "
-                "twin=True"
+                "twin=False), so nothing in the simulation would see it; reset first, or add "
+                "the ego with twin=True"
             )
 
     def step_egos(self, moves: list[EgoMove], radius: float = 60.0) -> EgoStep:
@@ -375,17 +375,17 @@ class SumoEngine:
 
     def configure_front_vehicle(self, ego: str, config: FrontVehicleConfig) -> None:
         """Front-vehicle behaviour for ``ego`` (applies at once and after later resets)."""
-        self._front_config[ego] = config
         if config.active and ego in self._virtual:
             self._refuse_with_virtual_egos("a front vehicle")
+        self._front_config[ego] = config
         if ego in self.front:
             self.front[ego].configure(config)
 
     def configure_obstacles(self, ego: str, config: ObstacleConfig) -> None:
         """Obstacle placement for ``ego`` (applies at once and after later resets)."""
-        self._obstacle_config[ego] = config
         if config.active and ego in self._virtual:
             self._refuse_with_virtual_egos("obstacles")
+        self._obstacle_config[ego] = config
         if ego in self.obstacles:
             self.obstacles[ego].configure(config)
 

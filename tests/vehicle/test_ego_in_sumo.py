@@ -117,6 +117,7 @@ def test_nothing_may_need_to_see_a_virtual_ego() -> None:
             e.add_vehicle("other", ["south"], 0, 10.0)
         with pytest.raises(SumoSessionError, match="no SUMO twin"):
             e.configure_traffic(TrafficConfig(density=1.0))
+        assert e._traffic_config.empty  # the refused configuration was not kept
         with pytest.raises(SumoSessionError, match="no SUMO twin"):
             e.configure_front_vehicle("ego", FrontVehicleConfig(start_probability=1.0))
         with pytest.raises(SumoSessionError, match="no SUMO twin"):
