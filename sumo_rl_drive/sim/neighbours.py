@@ -108,12 +108,11 @@ def _direct(api: Any, vid: str, var: int) -> Any:
 
 _EMPTY = np.zeros(0, dtype=float)
 NO_NEIGHBOURS = Neighbours((), _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, _EMPTY, (), ())
-_NONE = NO_NEIGHBOURS
 
 
 def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbours:
     if len(results) <= 1 and (not results or vid in results):
-        return _NONE
+        return NO_NEIGHBOURS
     p3, ang, ln, wd, sp, ty = _vars(api)
     ego = results.get(vid)
     ex, ey, ez = ego[p3] if ego else api.vehicle.getPosition3D(vid)
