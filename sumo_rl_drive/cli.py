@@ -7,6 +7,7 @@ import json
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 from rich.console import Console
 from rich.table import Table
@@ -178,38 +179,85 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_train(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.training import train
+def _eval_row(table: Table, name: str, ev: dict[str, Any], navigation: bool) -> None:
+    cells = [
+        name,
+        f"{ev['reward_per_step']:.3f}",
+        f"{ev['termination_rate']:.0%}",
+        f"{ev['mean_length']:.0f}",
+    ]
+    if navigation:
+        cells.append(f"{ev['success_rate']:.0%}")
+    table.add_row(*cells)
 
-    console.print(
-        f"training SAC on {args.task} for {args.steps:,} steps (seed {args.seed}); "
-        f"runs go to {args.out}"
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.experiments.run import RunSpec, parse_overrides, train_run
+
+    spec = _validated(
+        RunSpec,
+        "train",
+        task=args.task,
+        algo=args.algo,
+        seed=args.seed,
+        steps=args.steps,
+        n_envs=args.n_envs,
+        eval_every=args.eval_every,
+        eval_episodes=args.eval_episodes,
+        overrides=parse_overrides(args.set or []),
+        device=args.device,
+        torch_threads=args.threads,
+        baseline=args.baseline,
+        hyperparameter_root=args.hyperparameters,
     )
-    result = train(args.task, args.steps, args.seed, Path(args.out), progress=not args.no_progress)
-    ev, base = result.evaluation, result.baseline
-    table = Table(title=f"{args.task}: evaluation over {ev.episodes} fixed-seed episodes")
+    console.print(
+        f"training {spec.algo} on {spec.task} for {spec.steps:,} steps (seed {spec.seed}, "
+        f"{spec.n_envs} env{'s' if spec.n_envs > 1 else ''}); run folder: "
+        f"{spec.folder(args.out)}"
+    )
+    result = train_run(
+        spec, args.out, resume=args.resume, progress=not args.no_progress, log=console.print
+    )
+    navigation = "Navigation" in spec.task
+    ev = result.final
+    table = Table(
+        title=f"{spec.task}: deterministic policy over {spec.eval_episodes} fixed-seed episodes"
+    )
     for col in ("policy", "reward / step", "termination rate", "mean length"):
         table.add_column(col, justify="right")
-    table.add_row(
-        f"SAC ({result.steps:,} steps)",
-        f"{ev.mean_reward_per_step:.3f}",
-        f"{ev.termination_rate:.0%}",
-        f"{ev.mean_length:.0f}",
-    )
-    if base is not None:
-        table.add_row(
-            "baseline controller",
-            f"{base.mean_reward_per_step:.3f}",
-            f"{base.termination_rate:.0%}",
-            f"{base.mean_length:.0f}",
-        )
+    if navigation:
+        table.add_column("success rate", justify="right")
+    _eval_row(table, f"{spec.algo} ({result.steps:,} steps)", ev, navigation)
+    if result.best["env_steps"] != ev["env_steps"]:
+        _eval_row(table, f"{spec.algo}, best ({result.best['env_steps']:,} steps)",
+                  result.best, navigation)  # fmt: skip
+    if result.baseline is not None:
+        base = dict(result.baseline, reward_per_step=result.baseline["mean_reward_per_step"])
+        _eval_row(table, "baseline controller", base, navigation)
     console.print(table)
-    console.print(f"model: {result.model_path} (trained in {result.wall_s:.0f} s)")
+    console.print(
+        f"run folder: {result.folder} (trained in {result.wall_s:.0f} s, "
+        f"{result.train_steps_per_s:.0f} steps/s)"
+    )
     return 0
 
 
+def _validated(model: Any, what: str, **values: Any) -> Any:
+    """``model(**values)``, a validation error turned into one line per problem."""
+    from pydantic import ValidationError
+
+    try:
+        return model(**values)
+    except ValidationError as exc:
+        problems = "; ".join(
+            f"{'.'.join(str(k) for k in err['loc'])}: {err['msg'].removeprefix('Value error, ')}"
+            for err in exc.errors()
+        )
+        raise ValueError(f"{what}: {problems}") from None
+
+
 def _cmd_record(args: argparse.Namespace) -> int:
-    from sumo_rl_drive import record
+    from sumo_rl_drive.experiments import record
 
     model = None
     if args.model:
@@ -287,11 +335,49 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.set_defaults(func=_cmd_bench)
 
-    tr = sub.add_parser("train", help="train SAC on a task, save it, evaluate it")
-    tr.add_argument("--task", default="LaneKeeping-v0")
-    tr.add_argument("--steps", type=int, default=50_000, help="environment steps")
-    tr.add_argument("--seed", type=int, default=0)
-    tr.add_argument("--out", default="runs", help="output folder")
+    from sumo_rl_drive.experiments import run as run_defaults
+
+    tr = sub.add_parser(
+        "train",
+        help="train one algorithm on one task: checkpoints, evaluations, logs in one run folder",
+    )
+    tr.add_argument("--task", default=run_defaults.DEFAULT_TASK, help="task id")
+    tr.add_argument(
+        "--algo", default=run_defaults.DEFAULT_ALGO, help="algorithm key (dqn, ..., tqc)"
+    )
+    tr.add_argument("--seed", type=int, default=0, help="seed of the model and the envs")
+    tr.add_argument(
+        "--steps", type=int, default=run_defaults.DEFAULT_STEPS, help="environment steps"
+    )
+    tr.add_argument(
+        "--n-envs", type=int, default=1, help="training envs (more than 1: one process each)"
+    )
+    tr.add_argument(
+        "--set", action="append", metavar="KEY=VALUE",
+        help="override a hyperparameter of the file (value in YAML; a.b=... for nested keys)",
+    )  # fmt: skip
+    tr.add_argument("--out", default="runs", help="folder of the run folders")
+    tr.add_argument("--device", default="auto", choices=["auto", "cpu", "cuda"])
+    tr.add_argument(
+        "--eval-every", type=int, default=run_defaults.DEFAULT_EVAL_EVERY,
+        help="environment steps between checkpoints (each evaluated at once)",
+    )  # fmt: skip
+    tr.add_argument(
+        "--eval-episodes", type=int, default=run_defaults.DEFAULT_EVAL_EPISODES,
+        help="fixed-seed evaluation episodes per checkpoint (seeds 1000, 1001, ...)",
+    )  # fmt: skip
+    tr.add_argument(
+        "--resume", action="store_true",
+        help="continue the run from its last checkpoint; a finished run is reported",
+    )  # fmt: skip
+    tr.add_argument("--threads", type=int, help="torch threads (default: torch's own)")
+    tr.add_argument(
+        "--hyperparameters", metavar="DIR", help="folder of hyperparameter files (default train/)"
+    )
+    tr.add_argument(
+        "--no-baseline", dest="baseline", action="store_false",
+        help="skip the baseline controller's evaluation at the end",
+    )  # fmt: skip
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.set_defaults(func=_cmd_train)
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from sumo_rl_drive.baselines import BASELINES
-from sumo_rl_drive.training import evaluate_baseline
+from sumo_rl_drive.experiments.evaluation import evaluate_baseline
 
 SEEDS = (0, 1, 2)
 

@@ -9,7 +9,8 @@ code base (policies, replay buffers, logger, callbacks, VecEnvs, save/load):
 - ``SharedExtractor*Policy``, actor-critic policies whose shared extractor is trained by the
   critic loss only (thesis 2.12.2; stock SB3 trains it with the actor loss).
 
-:data:`ALGORITHMS` maps the eight algorithm names of the thesis to their classes.
+:data:`ALGORITHMS` maps the eight algorithm keys (``dqn``, ``double_dqn``, ``qrdqn``, ``iqn``,
+``ddpg``, ``td3``, ``sac``, ``tqc``) to their classes.
 """
 
 from sb3_contrib import QRDQN, TQC
@@ -27,28 +28,30 @@ from sumo_rl_drive.algos.double_dqn import DoubleDQN
 from sumo_rl_drive.algos.iqn import IQN, IQNPolicy
 
 ALGORITHMS: dict[str, type[OffPolicyAlgorithm]] = {
-    "DQN": DQN,
-    "DoubleDQN": DoubleDQN,
-    "QRDQN": QRDQN,
-    "IQN": IQN,
-    "DDPG": DDPG,
-    "TD3": TD3,
-    "SAC": SAC,
-    "TQC": TQC,
+    "dqn": DQN,
+    "double_dqn": DoubleDQN,
+    "qrdqn": QRDQN,
+    "iqn": IQN,
+    "ddpg": DDPG,
+    "td3": TD3,
+    "sac": SAC,
+    "tqc": TQC,
 }
-"""The eight off-policy algorithms of the thesis, by name."""
+"""The eight off-policy algorithms of the thesis by their key: the one spelling used by the
+hyperparameter files (``train/<task>/<key>.yaml``), the command line (``--algo``), study files
+and run folders (``runs/<task>/<key>/``)."""
 
-DISCRETE_ALGORITHMS: tuple[str, ...] = ("DQN", "DoubleDQN", "QRDQN", "IQN")
+DISCRETE_ALGORITHMS: tuple[str, ...] = ("dqn", "double_dqn", "qrdqn", "iqn")
 """Algorithms for discrete (relative-control) action spaces."""
 
-CONTINUOUS_ALGORITHMS: tuple[str, ...] = ("DDPG", "TD3", "SAC", "TQC")
+CONTINUOUS_ALGORITHMS: tuple[str, ...] = ("ddpg", "td3", "sac", "tqc")
 """Algorithms for continuous action spaces."""
 
 SHARED_EXTRACTOR_POLICIES: dict[str, type] = {
-    "DDPG": SharedExtractorTD3Policy,
-    "TD3": SharedExtractorTD3Policy,
-    "SAC": SharedExtractorSACPolicy,
-    "TQC": SharedExtractorTQCPolicy,
+    "ddpg": SharedExtractorTD3Policy,
+    "td3": SharedExtractorTD3Policy,
+    "sac": SharedExtractorSACPolicy,
+    "tqc": SharedExtractorTQCPolicy,
 }
 """Actor-critic policy whose shared extractor is trained by the critic only, per algorithm."""
 

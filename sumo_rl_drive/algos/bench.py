@@ -81,8 +81,8 @@ def measure_train_steps_per_second(
 ) -> float:
     """Environment steps per second of ``learn(steps)`` at the algorithm's default settings.
 
-    :param algo_name: ``"DQN"``, ``"DoubleDQN"``, ``"QRDQN"``, ``"IQN"``, ``"DDPG"``, ``"TD3"``,
-        ``"SAC"`` or ``"TQC"``.
+    :param algo_name: a key of :data:`sumo_rl_drive.algos.ALGORITHMS` (``"dqn"``, ...,
+        ``"tqc"``).
     :param env_id: a registered gymnasium id with vector observations (``MlpPolicy``).
     :param steps: number of environment steps to time (training included).
     :param seed: seed of the model and environment.

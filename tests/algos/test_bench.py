@@ -30,12 +30,12 @@ def test_box_to_discrete_bins() -> None:
 
 
 def test_make_bench_env_adapts_only_continuous_algorithms() -> None:
-    assert isinstance(make_bench_env("SAC", "CartPole-v1").action_space, spaces.Box)
-    assert isinstance(make_bench_env("IQN", "CartPole-v1").action_space, spaces.Discrete)
-    assert isinstance(make_bench_env("TD3", "Pendulum-v1").action_space, spaces.Box)
+    assert isinstance(make_bench_env("sac", "CartPole-v1").action_space, spaces.Box)
+    assert isinstance(make_bench_env("iqn", "CartPole-v1").action_space, spaces.Discrete)
+    assert isinstance(make_bench_env("td3", "Pendulum-v1").action_space, spaces.Box)
 
 
-@pytest.mark.parametrize("name", ["DoubleDQN", "TQC"])
+@pytest.mark.parametrize("name", ["double_dqn", "tqc"])
 def test_measure_returns_positive_rate(name: str) -> None:
     rate = measure_train_steps_per_second(
         name, "CartPole-v1", 150, learning_starts=50, hyperparams=dict(batch_size=8)

@@ -46,11 +46,11 @@ def algo_kwargs(name: str, policy_kwargs: dict[str, Any]) -> dict[str, Any]:
     kwargs: dict[str, Any] = dict(
         learning_starts=60, buffer_size=300, batch_size=8, seed=0, device="cpu"
     )
-    if name == "QRDQN":
+    if name == "qrdqn":
         policy_kwargs["n_quantiles"] = 8
-    if name == "IQN":
+    if name == "iqn":
         kwargs.update(n_quantiles=8, n_target_quantiles=8, n_action_quantiles=8)
-    if name == "TQC":
+    if name == "tqc":
         policy_kwargs["n_quantiles"] = 5
     if name in DISCRETE_ALGORITHMS:
         kwargs.update(target_update_interval=50)

@@ -1,12 +1,12 @@
 """Slow learning check: IQN is at least as good as QR-DQN on CruiseControl-v0 (discrete).
 
 Both are built from their hyperparameter files (``train/CruiseControl-v0/{iqn,qrdqn}.yaml``) by
-:func:`sumo_rl_drive.hyperparams.make_model`, with the same seeds and the same budget of 30,000
+:func:`sumo_rl_drive.experiments.hyperparams.make_model`, with the same seeds and the same budget of 30,000
 steps. The files' schedule is meant for runs of 10^6 steps (at their learning rate of 5e-5 neither
 algorithm moves in 30,000 steps), so both get the same four short-budget overrides: learning rate
 1e-3, learning from step 1,000, the target network copied every 1,000 steps and ε decayed over the
 first 20 % of the run. Evaluation: the deterministic policy on the five fixed seeds of
-``sumo_rl_drive.training.EVAL_SEEDS``, mean reward per step (rewards are in [0, 1]; the PID
+``sumo_rl_drive.experiments.evaluation.EVAL_SEEDS``, mean reward per step (rewards are in [0, 1]; the PID
 baseline reaches 0.80), averaged over three training seeds: single runs of either algorithm swing
 by more than the gap between them.
 
@@ -24,8 +24,8 @@ import pytest
 import torch as th
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
-from sumo_rl_drive.hyperparams import make_model
-from sumo_rl_drive.training import EVAL_SEEDS, EvalResult, run_episodes
+from sumo_rl_drive.experiments.hyperparams import make_model
+from sumo_rl_drive.experiments.evaluation import EVAL_SEEDS, EvalResult, run_episodes
 
 TASK = "CruiseControl-v0"
 STEPS = 30_000

@@ -24,7 +24,7 @@ from sumo_rl_drive.algos import (
     SharedExtractorTQCPolicy,
 )
 
-ALGOS: dict[str, type[OffPolicyAlgorithm]] = {"DDPG": DDPG, "TD3": TD3, "SAC": SAC, "TQC": TQC}
+ALGOS: dict[str, type[OffPolicyAlgorithm]] = {"ddpg": DDPG, "td3": TD3, "sac": SAC, "tqc": TQC}
 SMALL_NETS: dict[str, Any] = dict(
     features_extractor_class=ImageVectorExtractor,
     features_extractor_kwargs=dict(cnn_output_dim=16),
@@ -34,7 +34,7 @@ SMALL_NETS: dict[str, Any] = dict(
 
 def build(name: str, env: Any, thesis_routing: bool) -> OffPolicyAlgorithm:
     policy_kwargs = dict(SMALL_NETS, share_features_extractor=True)
-    if name == "TQC":
+    if name == "tqc":
         policy_kwargs.update(n_quantiles=5)
     policy: Any = SHARED_EXTRACTOR_POLICIES[name] if thesis_routing else "MultiInputPolicy"
     model = ALGOS[name](
@@ -117,10 +117,10 @@ def test_stock_sb3_trains_shared_extractor_with_actor_loss(
 
 def test_policy_table_and_defaults(make_dict_env: Callable[..., Any]) -> None:
     assert {
-        "DDPG": SharedExtractorTD3Policy,
-        "TD3": SharedExtractorTD3Policy,
-        "SAC": SharedExtractorSACPolicy,
-        "TQC": SharedExtractorTQCPolicy,
+        "ddpg": SharedExtractorTD3Policy,
+        "td3": SharedExtractorTD3Policy,
+        "sac": SharedExtractorSACPolicy,
+        "tqc": SharedExtractorTQCPolicy,
     } == SHARED_EXTRACTOR_POLICIES
     model = SAC(SharedExtractorSACPolicy, make_dict_env(continuous=True), buffer_size=10)
     policy: Any = model.policy
@@ -131,7 +131,7 @@ def test_policy_table_and_defaults(make_dict_env: Callable[..., Any]) -> None:
     assert policy.critic_target.features_extractor is not policy.actor.features_extractor
 
 
-@pytest.mark.parametrize("name", ["TD3", "SAC"])
+@pytest.mark.parametrize("name", ["td3", "sac"])
 def test_unshared_is_stock_behaviour(name: str, make_dict_env: Callable[..., Any]) -> None:
     policy_kwargs = dict(SMALL_NETS, share_features_extractor=False)
     model = ALGOS[name](

@@ -9,7 +9,7 @@ import cv2
 import gymnasium as gym
 import numpy as np
 
-from sumo_rl_drive.training import env_id
+from sumo_rl_drive.experiments.evaluation import env_id
 
 
 def _policy(task: str, env: gym.Env[Any, Any], model: Any | None) -> Any:

@@ -1,28 +1,15 @@
-"""Hyperparameter files: one YAML file per (task, algorithm), ``train/<task>/<algo>.yaml``.
+"""The hyperparameter models: one frozen pydantic model per algorithm.
 
-Each file is validated into a frozen pydantic model of its algorithm (:class:`DQNConfig`,
-:class:`QRDQNConfig`, :class:`IQNConfig`, :class:`DDPGConfig`, :class:`TD3Config`,
-:class:`SACConfig`, :class:`TQCConfig`; Double DQN uses :class:`DQNConfig`). A key a file leaves
-out takes the model's default, which is the default of the algorithm's constructor (SB3,
-sb3-contrib, or ours); the files carry thesis table 4.1 and the project's choices
-(``docs/algorithms/hyperparameters.md``).
-
-- :func:`load_hyperparameters` reads and validates one file;
-- :func:`make_model` builds the model for any (task, algorithm) pair, creating the task's env
-  with the algorithm's ``action_type`` when none is given; keyword overrides are validated like
-  file values.
-
-Every problem is a :class:`HyperparameterError` naming the file (or ``override``), the key and
-the reason; unknown task or algorithm names list the known ones.
+:class:`DQNConfig` (DQN and Double DQN), :class:`QRDQNConfig`, :class:`IQNConfig`,
+:class:`DDPGConfig`, :class:`TD3Config`, :class:`SACConfig`, :class:`TQCConfig`. A key a file
+leaves out takes the model's default, which is the default of the algorithm's constructor (SB3,
+sb3-contrib, or ours); unknown keys are refused. Every field's description gives its meaning and
+unit. Files are read by :mod:`sumo_rl_drive.experiments.hyperparams`.
 """
 
 from __future__ import annotations
 
-import os
-from collections.abc import Mapping
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, ClassVar, Literal, get_args
+from typing import Any, ClassVar, Literal
 
 import gymnasium as gym
 import numpy as np
@@ -33,51 +20,21 @@ from pydantic import (
     NonNegativeInt,
     PositiveFloat,
     PositiveInt,
-    ValidationError,
     field_validator,
     model_validator,
 )
-from sb3_contrib import QRDQN, TQC
-from stable_baselines3 import DDPG, DQN, SAC, TD3
 from stable_baselines3.common.noise import NormalActionNoise
-from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from stable_baselines3.common.type_aliases import GymEnv
 
-from sumo_rl_drive.algos import SHARED_EXTRACTOR_POLICIES, DoubleDQN, ImageVectorExtractor
-from sumo_rl_drive.algos.iqn import IQN
-from sumo_rl_drive.config_files import read_mapping
-from sumo_rl_drive.envs import ENVS, NAMESPACE
+from sumo_rl_drive.algos import SHARED_EXTRACTOR_POLICIES, ImageVectorExtractor
 
 ActionType = Literal["discrete", "continuous"]
-
-TASKS: tuple[str, ...] = tuple(ENVS)
-"""The task ids that have hyperparameter files (``sumo_rl_drive.envs.ENVS``)."""
 
 FEATURES_EXTRACTORS: dict[str, type[BaseFeaturesExtractor]] = {
     "ImageVectorExtractor": ImageVectorExtractor,
 }
 """Features extractors a file may name, by the name used in the file."""
-
-TRAIN_DIR_ENV = "SUMO_RL_DRIVE_TRAIN_DIR"
-"""Environment variable that replaces the default folder of the hyperparameter files."""
-
-
-class HyperparameterError(ValueError):
-    """An unknown task or algorithm, a missing or unreadable file, or an invalid value."""
-
-
-class HyperparameterFileNotFoundError(HyperparameterError, FileNotFoundError):
-    """The hyperparameter file of a (task, algorithm) pair does not exist."""
-
-
-def train_dir() -> Path:
-    """The folder of the hyperparameter files: ``$SUMO_RL_DRIVE_TRAIN_DIR`` or the repository's
-    ``train/``."""
-    env = os.environ.get(TRAIN_DIR_ENV)
-    if env:
-        return Path(env)
-    return Path(__file__).resolve().parents[1] / "train"
 
 
 class _Frozen(BaseModel):
@@ -483,215 +440,3 @@ def _is_positive_float(text: str) -> bool:
         return float(text) > 0.0
     except ValueError:
         return False
-
-
-@dataclass(frozen=True)
-class AlgorithmSpec:
-    """An algorithm name's class and the model of its hyperparameter files."""
-
-    cls: type[OffPolicyAlgorithm]
-    config: type[OffPolicyConfig]
-
-    @property
-    def action_type(self) -> ActionType:
-        """The action type of the envs this algorithm learns on."""
-        return self.config.ACTION_TYPE
-
-
-ALGORITHM_SPECS: dict[str, AlgorithmSpec] = {
-    "dqn": AlgorithmSpec(DQN, DQNConfig),
-    "double_dqn": AlgorithmSpec(DoubleDQN, DQNConfig),
-    "qrdqn": AlgorithmSpec(QRDQN, QRDQNConfig),
-    "iqn": AlgorithmSpec(IQN, IQNConfig),
-    "ddpg": AlgorithmSpec(DDPG, DDPGConfig),
-    "td3": AlgorithmSpec(TD3, TD3Config),
-    "sac": AlgorithmSpec(SAC, SACConfig),
-    "tqc": AlgorithmSpec(TQC, TQCConfig),
-}
-"""The eight algorithms by the name used in file names (``train/<task>/<name>.yaml``)."""
-
-ALGORITHM_NAMES: tuple[str, ...] = tuple(ALGORITHM_SPECS)
-
-
-def _check_names(task: str, algo: str) -> AlgorithmSpec:
-    if task not in ENVS:
-        raise HyperparameterError(f"unknown task {task!r}; known tasks: {', '.join(TASKS)}")
-    if algo not in ALGORITHM_SPECS:
-        raise HyperparameterError(
-            f"unknown algorithm {algo!r}; known algorithms: {', '.join(ALGORITHM_NAMES)}"
-        )
-    return ALGORITHM_SPECS[algo]
-
-
-def hyperparameter_path(task: str, algo: str, root: str | os.PathLike[str] | None = None) -> Path:
-    """The file of a (task, algorithm) pair: ``<root>/<task>/<algo>.yaml``."""
-    _check_names(task, algo)
-    return (Path(root) if root is not None else train_dir()) / task / f"{algo}.yaml"
-
-
-def _known_keys(model: type[BaseModel], loc: tuple[int | str, ...]) -> list[str]:
-    """The keys allowed at ``loc`` (a location inside ``model``), for error messages."""
-    for part in loc:
-        field = model.model_fields.get(str(part))
-        if field is None:
-            return []
-        nested = [
-            arg
-            for arg in (field.annotation, *get_args(field.annotation))
-            if isinstance(arg, type) and issubclass(arg, BaseModel)
-        ]
-        if not nested:
-            return []
-        model = nested[0]
-    return list(model.model_fields)
-
-
-def _validate(config: type[OffPolicyConfig], data: Any, source: str) -> OffPolicyConfig:
-    try:
-        return config.model_validate(data)
-    except ValidationError as exc:
-        problems = []
-        for err in exc.errors():
-            key = ".".join(str(k) for k in err["loc"]) or "(top level)"
-            reason = err["msg"].removeprefix("Value error, ")
-            if err["type"] == "extra_forbidden":
-                known = _known_keys(config, tuple(err["loc"][:-1]))
-                reason = f"unknown key (known keys: {', '.join(known)})"
-            elif err["type"] != "missing" and "input" in err and key != "(top level)":
-                reason = f"{reason} (got {err['input']!r})"
-            problems.append(f"  {key}: {reason}")
-        raise HyperparameterError(
-            f"{source}: invalid {config.__name__}:\n" + "\n".join(problems)
-        ) from None
-
-
-def load_hyperparameters(
-    task: str, algo: str, root: str | os.PathLike[str] | None = None
-) -> OffPolicyConfig:
-    """Load and validate ``<root>/<task>/<algo>.yaml`` (root: :func:`train_dir`).
-
-    Args:
-        task: a task id of ``sumo_rl_drive.envs.ENVS``, e.g. ``"LaneKeeping-v0"``.
-        algo: one of :data:`ALGORITHM_NAMES`, e.g. ``"sac"``.
-        root: the folder holding one sub-folder per task.
-
-    Returns:
-        The algorithm's config model (e.g. :class:`SACConfig`), frozen.
-
-    Raises:
-        HyperparameterError: an unknown task or algorithm (the known ones are listed), a file
-            that is missing (:class:`HyperparameterFileNotFoundError`, with its path), not YAML or
-            not a mapping, or invalid values (the file, each key and why).
-    """
-    spec = _check_names(task, algo)
-    path = hyperparameter_path(task, algo, root)
-    data = read_mapping(
-        path,
-        HyperparameterError,
-        "hyperparameter",
-        "hyperparameters",
-        missing=HyperparameterFileNotFoundError,
-    )
-    return _validate(spec.config, data, str(path))
-
-
-def with_overrides(config: OffPolicyConfig, overrides: Mapping[str, Any]) -> OffPolicyConfig:
-    """A copy of ``config`` with ``overrides`` applied and validated like file values.
-
-    A dict given for a nested setting (``policy_kwargs``, ``action_noise``) is merged into the
-    current one key by key; any other value replaces the current one (``action_noise=None``
-    turns the noise off).
-    """
-    data = config.model_dump()
-    for key, value in overrides.items():
-        current = data.get(key)
-        if isinstance(value, Mapping) and isinstance(current, dict):
-            data[key] = {**current, **value}
-        else:
-            data[key] = value
-    return _validate(type(config), data, "override")
-
-
-def make_model(
-    task: str,
-    algo: str,
-    env: GymEnv | None = None,
-    seed: int = 0,
-    *,
-    root: str | os.PathLike[str] | None = None,
-    device: str = "auto",
-    verbose: int = 0,
-    tensorboard_log: str | None = None,
-    **overrides: Any,
-) -> OffPolicyAlgorithm:
-    """Build the model of ``algo`` on ``task`` from its hyperparameter file.
-
-    Args:
-        task: a task id, e.g. ``"LaneKeeping-v0"``.
-        algo: one of :data:`ALGORITHM_NAMES`.
-        env: an env or VecEnv to learn on; ``None`` creates
-            ``gymnasium.make("sumo_rl_drive/<task>", action_type=<the file's action_type>)``
-            (close it with ``model.get_env().close()``).
-        seed: seed of the model (networks, exploration, the env's first reset).
-        root: folder of the hyperparameter files (default :func:`train_dir`).
-        device: torch device of the model.
-        verbose: SB3 verbosity.
-        tensorboard_log: TensorBoard folder, or none.
-        **overrides: hyperparameters replacing the file's, validated like them (see
-            :func:`with_overrides`), e.g. ``buffer_size=10_000``.
-
-    Raises:
-        HyperparameterError: as :func:`load_hyperparameters`; an invalid override (reported as
-            ``override``); an env whose action space does not fit the algorithm.
-    """
-    spec = _check_names(task, algo)
-    config = load_hyperparameters(task, algo, root)
-    if overrides:
-        config = with_overrides(config, overrides)
-    if env is None:
-        env = gym.make(f"{NAMESPACE}/{task}", action_type=config.action_type)
-    wants = gym.spaces.Discrete if config.action_type == "discrete" else gym.spaces.Box
-    if not isinstance(env.action_space, wants):
-        raise HyperparameterError(
-            f"{algo} needs a {wants.__name__} action space (action_type "
-            f"{config.action_type!r}), the env has {env.action_space}"
-        )
-    return spec.cls(
-        config.policy_class(),
-        env,
-        seed=seed,
-        device=device,
-        verbose=verbose,
-        tensorboard_log=tensorboard_log,
-        **config.algorithm_kwargs(env),
-    )
-
-
-__all__ = [
-    "ALGORITHM_NAMES",
-    "ALGORITHM_SPECS",
-    "FEATURES_EXTRACTORS",
-    "TASKS",
-    "TRAIN_DIR_ENV",
-    "ActionNoise",
-    "AlgorithmSpec",
-    "DDPGConfig",
-    "DQNConfig",
-    "ExtractorKwargs",
-    "HyperparameterError",
-    "HyperparameterFileNotFoundError",
-    "IQNConfig",
-    "OffPolicyConfig",
-    "PolicyKwargs",
-    "QRDQNConfig",
-    "QRDQNPolicyKwargs",
-    "SACConfig",
-    "TD3Config",
-    "TQCConfig",
-    "TQCPolicyKwargs",
-    "hyperparameter_path",
-    "load_hyperparameters",
-    "make_model",
-    "train_dir",
-    "with_overrides",
-]

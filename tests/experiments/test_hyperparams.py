@@ -26,7 +26,7 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from sumo_rl_drive.algos import SHARED_EXTRACTOR_POLICIES, ImageVectorExtractor
 from sumo_rl_drive.envs import ENVS
-from sumo_rl_drive.hyperparams import (
+from sumo_rl_drive.experiments.hyperparams import (
     ALGORITHM_NAMES,
     ALGORITHM_SPECS,
     TASKS,
@@ -47,7 +47,7 @@ from sumo_rl_drive.hyperparams import (
     with_overrides,
 )
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 PAIRS = [(task, algo) for task in TASKS for algo in ALGORITHM_NAMES]
 NAVIGATION = ("Navigation-v0", "AdaptiveNavigation-v0")
 
@@ -184,7 +184,7 @@ def test_every_model_builds(task: str, algo: str) -> None:
         extractors = [m for m in model.policy.modules() if isinstance(m, ImageVectorExtractor)]
         assert bool(extractors) == pixels
         if pixels and spec.action_type == "continuous":
-            assert isinstance(model.policy, SHARED_EXTRACTOR_POLICIES[algo.upper()])
+            assert isinstance(model.policy, SHARED_EXTRACTOR_POLICIES[algo])
             assert model.policy.share_features_extractor
         image = env.observation_space["image"].shape[0] if pixels else 0  # type: ignore[index]
         assert _generator().TASKS[task].channels == image

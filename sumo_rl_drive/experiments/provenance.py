@@ -1,0 +1,69 @@
+"""What made a run: versions of the package and its engines, the code's git commit, the machine."""
+
+from __future__ import annotations
+
+import os
+import platform
+import subprocess
+import sys
+import time
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+_DISTRIBUTIONS = {
+    "sumo_rl_drive": "sumo-rl-drive",
+    "libsumo": "libsumo",
+    "eclipse_sumo": "eclipse-sumo",
+    "torch": "torch",
+    "stable_baselines3": "stable-baselines3",
+    "sb3_contrib": "sb3-contrib",
+    "gymnasium": "gymnasium",
+    "numpy": "numpy",
+}
+
+
+def _version(distribution: str) -> str | None:
+    try:
+        return metadata.version(distribution)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+def git_commit(path: Path | None = None) -> dict[str, Any] | None:
+    """The commit of the checkout holding the package (and whether it has local changes), or
+    ``None`` where the package is not in a git checkout (an installed wheel)."""
+    here = path or Path(__file__).resolve().parents[2]
+    if not (here / ".git").exists():
+        return None
+    try:
+        commit = subprocess.run(
+            ["git", "-C", str(here), "rev-parse", "HEAD"],
+            capture_output=True, text=True, timeout=10, check=True,
+        ).stdout.strip()  # fmt: skip
+        status = subprocess.run(
+            ["git", "-C", str(here), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True, text=True, timeout=10, check=True,
+        ).stdout  # fmt: skip
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return {"commit": commit, "dirty": bool(status.strip())}
+
+
+def versions() -> dict[str, Any]:
+    """Versions and machine of this process, for ``versions.json``."""
+    import libsumo
+
+    return {
+        "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+        "packages": {key: _version(dist) for key, dist in _DISTRIBUTIONS.items()},
+        "sumo": libsumo.getVersion()[1] if hasattr(libsumo, "getVersion") else None,
+        "git": git_commit(),
+        "python": sys.version.split()[0],
+        "platform": platform.platform(),
+        "machine": platform.machine(),
+        "processor_count": os.cpu_count(),
+    }
+
+
+__all__ = ["git_commit", "versions"]
