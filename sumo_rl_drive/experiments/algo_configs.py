@@ -145,14 +145,15 @@ class ActionNoise(_Frozen):
         )
 
 
-_META_KEYS = frozenset({"action_type", "policy", "policy_kwargs"})
+_META_KEYS = frozenset({"action_type", "policy", "policy_kwargs", "normalize_observations"})
 
 
 class OffPolicyConfig(_Frozen):
     """Settings every off-policy algorithm has; the subclasses add their own.
 
-    Meta keys (``action_type``, ``policy``, ``policy_kwargs``) are not constructor arguments as
-    they stand; every other field is passed to the algorithm's constructor unchanged.
+    Meta keys (``action_type``, ``policy``, ``policy_kwargs``, ``normalize_observations``) are
+    not constructor arguments as they stand; every other field is passed to the algorithm's
+    constructor unchanged.
     """
 
     ACTION_TYPE: ClassVar[ActionType]
@@ -165,6 +166,15 @@ class OffPolicyConfig(_Frozen):
         description="policy alias (MlpPolicy, MultiInputPolicy) or a SharedExtractor*Policy"
     )
     policy_kwargs: PolicyKwargs = Field(description="network architecture and extractor")
+    normalize_observations: bool = Field(
+        default=False,
+        description=(
+            "scale the vector observation (the 'vector' part of a Dict observation; images are "
+            "untouched) by a running mean and standard deviation (SB3's VecNormalize, clipped at "
+            "10 standard deviations; rewards unchanged); the statistics are saved with every "
+            "checkpoint and used to evaluate it"
+        ),
+    )
     learning_rate: PositiveFloat = Field(description="Adam step size (all networks)")
     buffer_size: PositiveInt = Field(
         default=1_000_000, description="replay buffer capacity [transitions]"

@@ -1,6 +1,7 @@
 """Checkpoints of a run: the model, its replay buffer, and the state that commits them.
 
-A checkpoint at step N is ``checkpoints/model_N.zip`` (SB3's ``save``),
+A checkpoint at step N is ``checkpoints/model_N.zip`` (SB3's ``save``), the observation
+statistics ``checkpoints/vecnormalize_N.pkl`` of a run that normalises observations,
 ``checkpoints/replay_buffer_N.pkl`` and ``checkpoints/state.json`` naming N, written in that
 order; only the state file makes a checkpoint count, so a run killed while writing one resumes
 from the one before. The replay buffer is saved without its unfilled part (SB3's own
@@ -98,6 +99,9 @@ def save_checkpoint(model: Any, paths: RunPaths, state: CheckpointState) -> None
     tmp = target.with_name(f"tmp_{target.name}")
     model.save(tmp)
     os.replace(tmp, target)
+    normalizer = model.get_vec_normalize_env()
+    if normalizer is not None:
+        normalizer.save(paths.checkpoint_normalizer(step))
     if getattr(model, "replay_buffer", None) is not None:
         save_buffer(model.replay_buffer, paths.checkpoint_buffer(step))
     write_json(paths.state, asdict(state))

@@ -142,22 +142,37 @@ def make_eval_env(task: str, action_type: str = "continuous", **kwargs: Any) -> 
     return gym.make(env_id(task), action_type=action_type, **kwargs)
 
 
+def policy_act(model: Any, normalizer: Any | None = None) -> Callable[[Any], Any]:
+    """The deterministic policy of an SB3 model as ``act(obs) -> action`` for one env.
+
+    Observations are scaled first by ``normalizer`` (a ``VecNormalize``), or by the model's own
+    when it trains on one (``normalize_observations`` in its hyperparameter file).
+    """
+    norm = normalizer if normalizer is not None else model.get_vec_normalize_env()
+    if norm is None:
+        return lambda obs: model.predict(obs, deterministic=True)[0]
+    return lambda obs: model.predict(norm.normalize_obs(obs), deterministic=True)[0]
+
+
 def evaluate_model(
     model: Any,
     task: str,
     seeds: Sequence[int] = EVAL_SEEDS,
     env: gym.Env[Any, Any] | None = None,
+    normalizer: Any | None = None,
 ) -> EvalResult:
     """The deterministic policy of an SB3 model on fixed-seed episodes.
 
     A model with a discrete action space is evaluated on the task's discrete, relative-control
     variant. ``env`` (kept open by the caller) is used when given, else one is made and closed.
+    ``normalizer``: the observation statistics of a model trained with
+    ``normalize_observations`` (see :func:`policy_act`).
     """
     own = env is None
     if env is None:
         env = make_eval_env(task, "discrete" if is_discrete_model(model) else "continuous")
     try:
-        return run_episodes(env, lambda obs: model.predict(obs, deterministic=True)[0], seeds)
+        return run_episodes(env, policy_act(model, normalizer), seeds)
     finally:
         if own:
             env.close()
@@ -188,5 +203,6 @@ __all__ = [
     "evaluate_model",
     "is_discrete_model",
     "make_eval_env",
+    "policy_act",
     "run_episodes",
 ]

@@ -29,6 +29,7 @@ import gymnasium as gym
 from pydantic import BaseModel, ValidationError
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.type_aliases import GymEnv
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
 
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.config_files import read_mapping
@@ -220,6 +221,17 @@ def resolve_hyperparameters(
     return with_overrides(config, overrides) if overrides else config
 
 
+def normalized(env: GymEnv) -> VecNormalize:
+    """``env`` (an env or VecEnv) with its vector observations scaled by running statistics:
+    SB3's ``VecNormalize`` on the observation (on the ``vector`` key of a Dict observation; the
+    image stays as it is), rewards unchanged. An env that is already normalised is kept."""
+    if isinstance(env, VecNormalize):
+        return env
+    venv = env if isinstance(env, VecEnv) else DummyVecEnv([lambda: env])
+    keys = ["vector"] if isinstance(venv.observation_space, gym.spaces.Dict) else None
+    return VecNormalize(venv, norm_obs=True, norm_reward=False, norm_obs_keys=keys)
+
+
 def build_model(
     algo: str,
     config: OffPolicyConfig,
@@ -251,6 +263,8 @@ def build_model(
             f"{algo} needs a {wants.__name__} action space (action_type "
             f"{config.action_type!r}), the env has {env.action_space}"
         )
+    if config.normalize_observations:
+        env = normalized(env)
     return spec.cls(
         config.policy_class(),
         env,
@@ -329,6 +343,7 @@ __all__ = [
     "hyperparameter_path",
     "load_hyperparameters",
     "make_model",
+    "normalized",
     "resolve_hyperparameters",
     "train_dir",
     "with_overrides",

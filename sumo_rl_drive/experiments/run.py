@@ -379,6 +379,10 @@ def _train(
                 tensorboard_log=str(paths.tensorboard),
             )  # fmt: skip
         else:
+            if config.normalize_observations:
+                from stable_baselines3.common.vec_env import VecNormalize
+
+                env = VecNormalize.load(str(paths.checkpoint_normalizer(state.env_steps)), env)
             cls = ALGORITHM_SPECS[spec.algo].cls
             model = cls.load(
                 paths.checkpoint_model(state.env_steps), env=env, device=spec.device,
@@ -406,6 +410,9 @@ def _train(
             )
         # else: killed after its last checkpoint, only the summary is missing
         model.save(paths.model)
+        normalizer = model.get_vec_normalize_env()
+        if normalizer is not None:
+            normalizer.save(str(paths.normalizer))
         wall = recorder.wall_s() if remaining > 0 else (state.wall_s if state else 0.0)
     finally:
         env.close()

@@ -11,10 +11,12 @@ file                      content
 ``episodes.csv``          one row per training episode (:data:`EPISODE_FIELDS`)
 ``evaluations.csv``       one row per checkpoint evaluation (:data:`EVALUATION_FIELDS`)
 ``evaluation_episodes.csv``  one row per evaluation episode (:data:`EVAL_EPISODE_FIELDS`)
-``checkpoints/``          ``model_<step>.zip`` every ``eval_every`` steps, the replay
-                          buffer of the latest one, and ``state.json`` (the commit point)
+``checkpoints/``          ``model_<step>.zip`` every ``eval_every`` steps (with
+                          ``vecnormalize_<step>.pkl`` where observations are normalised),
+                          the replay buffer of the latest one, and ``state.json`` (the
+                          commit point)
 ``tb/``                   TensorBoard logs
-``model.zip``             the final model
+``model.zip``             the final model (and ``vecnormalize.pkl``)
 ``result.json``           the summary, written last (:class:`RunResult`)
 ========================  ============================================================
 
@@ -133,6 +135,15 @@ class RunPaths:
 
     def checkpoint_buffer(self, step: int) -> Path:
         return self.checkpoints / f"replay_buffer_{step}.pkl"
+
+    def checkpoint_normalizer(self, step: int) -> Path:
+        """Observation statistics of the checkpoint (runs with ``normalize_observations``)."""
+        return self.checkpoints / f"vecnormalize_{step}.pkl"
+
+    @property
+    def normalizer(self) -> Path:
+        """Observation statistics of the final model (runs with ``normalize_observations``)."""
+        return self.root / "vecnormalize.pkl"
 
     def checkpoint_steps(self) -> list[int]:
         """Environment steps of the saved checkpoint models, ascending."""
