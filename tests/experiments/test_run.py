@@ -201,9 +201,10 @@ def _wait_for_checkpoint(paths: RunPaths, step: int, proc: subprocess.Popen[Any]
 
 
 def test_resume_after_sigkill_keeps_every_earlier_row(tmp_path: Path) -> None:
+    # observations normalised too: their statistics must survive the kill with the model
     args = ["train", "--out", str(tmp_path), "--no-progress", "--task", "CruiseControl-v0",
             "--algo", "sac", "--steps", "1500", "--eval-every", "300", "--eval-episodes", "1",
-            "--no-baseline", *TINY]  # fmt: skip
+            "--no-baseline", "--set", "normalize_observations=true", *TINY]  # fmt: skip
     paths = RunPaths(tmp_path / "CruiseControl-v0" / "sac" / "seed0")
     proc = subprocess.Popen(_cli(*args), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
@@ -303,3 +304,32 @@ def test_train_run_from_python(tmp_path: Path) -> None:
         train_run(spec, tmp_path, progress=False)
     assert train_run(spec, tmp_path, resume=True, progress=False).skipped
     assert os.path.isdir(result.folder)
+
+
+def test_normalized_observations_are_saved_and_used(tmp_path: Path) -> None:
+    from sumo_rl_drive.experiments.evaluation import make_eval_env, run_episodes
+    from sumo_rl_drive.experiments.policy import RunFolderError, load_run_policy
+
+    assert train(tmp_path, "--task", "CruiseControl-v0", "--algo", "td3", "--steps", "400",
+                 "--eval-every", "200", "--eval-episodes", "1", "--no-baseline",
+                 "--set", "normalize_observations=true", *TINY) == 0  # fmt: skip
+    paths = RunPaths(tmp_path / "CruiseControl-v0" / "td3" / "seed0")
+    assert paths.normalizer.is_file()
+    assert all(paths.checkpoint_normalizer(s).is_file() for s in (0, 200, 400))
+    evals = {int(r["env_steps"]): float(r["mean_return"]) for r in read_csv(paths.evaluations)}
+    env = make_eval_env("CruiseControl-v0", "continuous")
+    try:
+        for step in (None, 200):
+            policy = load_run_policy(paths.root, step)
+            assert policy.normalizer is not None and not policy.normalizer.training
+            # the mean of the velocity channel [km/h] was learnt, not left at 0
+            assert abs(float(policy.normalizer.obs_rms.mean[0])) > 1.0
+            got = run_episodes(env, policy.act_fn(), (1000,)).mean_return
+            assert got == pytest.approx(evals[policy.env_steps])
+        assert load_run_policy(paths.root, 200).env_steps == 200
+    finally:
+        env.close()
+    with pytest.raises(RunFolderError, match=r"no checkpoint at 300 steps \(saved: 0, 200, 400\)"):
+        load_run_policy(paths.root, 300)
+    with pytest.raises(RunFolderError, match="not a run folder"):
+        load_run_policy(tmp_path)
