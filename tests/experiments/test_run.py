@@ -112,7 +112,8 @@ def test_run_folder_of_sac_on_lane_keeping(tmp_path: Path) -> None:
 @pytest.mark.parametrize("algo", list(ALGORITHMS))
 def test_every_algorithm_trains_on_a_vector_task(algo: str, tmp_path: Path) -> None:
     args = ["--task", "CruiseControl-v0", "--algo", algo, "--steps", "300", "--eval-every",
-            "300", "--eval-episodes", "1", "--no-baseline", *TINY, *QUANTILES.get(algo, [])]  # fmt: skip
+            "300", "--eval-episodes", "1", "--no-baseline", *TINY,
+            *QUANTILES.get(algo, [])]  # fmt: skip
     if algo in ("dqn", "double_dqn", "qrdqn", "iqn"):
         args += ["--set", "target_update_interval=50"]
     assert train(tmp_path, *args) == 0
