@@ -242,6 +242,71 @@ def _cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_study(args: argparse.Namespace) -> int:
+    import shlex
+
+    from sumo_rl_drive.experiments.local_runner import live_summary, run_local
+    from sumo_rl_drive.experiments.study import is_finished, load_study, study_dir, train_command
+
+    spec = load_study(args.spec)
+    runs = spec.runs()
+    if args.dry_run:
+        for run in runs:
+            mark = "# finished, skipped: " if is_finished(run, args.out) else ""
+            line = mark + shlex.join(train_command(run, args.out))
+            console.print(line, markup=False, highlight=False, soft_wrap=True)
+        return 0
+    where = "this machine" if args.ray is None else f"Ray ({args.ray or 'local'})"
+    console.print(
+        f"study {spec.name}: {len(runs)} runs on {where}; run folders in "
+        f"{Path(args.out).absolute()}"
+    )
+    with live_summary(console, spec.name) as on_event:
+        if args.ray is None:
+            report = run_local(spec, args.out, args.workers or 1, on_event=on_event)
+        else:
+            from sumo_rl_drive.experiments.ray_runner import run_ray
+
+            report = run_ray(
+                spec, args.out, args.ray or None, workers=args.workers,
+                max_failures=args.max_failures, on_event=on_event,
+            )  # fmt: skip
+    report.write(study_dir(spec, args.out) / "report.json")
+    failed = report.of("failed")
+    console.print(
+        f"study {spec.name}: {len(report.of('finished'))} finished, "
+        f"{len(report.of('skipped'))} skipped, {len(failed)} failed"
+    )
+    for o in failed:
+        line = f"  failed: {o.label}: log {o.log}" + (f": {o.error}" if o.error else "")
+        console.print(line, markup=False, highlight=False, soft_wrap=True)
+    return report.exit_code
+
+
+def _add_study_parser(sub: Any) -> None:
+    st = sub.add_parser(
+        "study",
+        help="the runs of a study file, each its own process (local workers or Ray Tune)",
+    )
+    st.add_argument("spec", help="study file (YAML), e.g. train/studies/smoke.yaml")
+    st.add_argument(
+        "--workers", type=int,
+        help="runs at once (default 1; with --ray: the local Ray's CPUs are workers x cpus)",
+    )  # fmt: skip
+    st.add_argument(
+        "--ray", nargs="?", const="", metavar="ADDRESS",
+        help="run the runs as Ray Tune trials: on a local Ray, or on the cluster at ADDRESS "
+        "(needs the 'scale' extra; on a cluster --out must be shared by every node)",
+    )  # fmt: skip
+    st.add_argument(
+        "--max-failures", type=int, default=1,
+        help="with --ray: times a failed trial is started again (it resumes)",
+    )  # fmt: skip
+    st.add_argument("--out", default="runs", help="folder of the run folders")
+    st.add_argument("--dry-run", action="store_true", help="print the runs' commands only")
+    st.set_defaults(func=_cmd_study)
+
+
 def _validated(model: Any, what: str, **values: Any) -> Any:
     """``model(**values)``, a validation error turned into one line per problem."""
     from pydantic import ValidationError
@@ -380,6 +445,8 @@ def build_parser() -> argparse.ArgumentParser:
     )  # fmt: skip
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.set_defaults(func=_cmd_train)
+
+    _add_study_parser(sub)
 
     rec = sub.add_parser("record", help="pictures (a folder) or a video (.mp4) of an episode")
     rec.add_argument("--task", default="LaneKeepingPixels-v0")

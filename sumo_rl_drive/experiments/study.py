@@ -1,0 +1,405 @@
+"""Studies: many runs described by one YAML file (``sumo-rl-drive study SPEC.yaml``).
+
+A study file (:class:`StudySpec`) lists tasks, algorithms and seeds; :meth:`StudySpec.runs`
+expands them into one :class:`~sumo_rl_drive.experiments.run.RunSpec` per (task, algo, seed),
+each trained by its own ``sumo-rl-drive train ... --resume`` process (libsumo runs one
+simulation per process). The runs write the usual run folders ``<out>/<task>/<algo>/seed<S>/``
+and a log next to each, ``<out>/<task>/<algo>/seed<S>.log``; a study started again skips the
+finished runs and resumes the killed ones from their last checkpoint.
+
+- :func:`load_study` reads and validates a file: every (task, algo) pair's hyperparameters are
+  resolved with the study's overrides, so a bad override fails before anything trains;
+- :func:`train_command` is a run's command line;
+- :mod:`~sumo_rl_drive.experiments.local_runner` runs the commands with a local worker pool,
+  :mod:`~sumo_rl_drive.experiments.ray_runner` as Ray Tune trials.
+
+Every problem with a file is a :class:`StudyError` naming the file, the key and the reason.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    NonNegativeFloat,
+    NonNegativeInt,
+    PositiveInt,
+    ValidationError,
+    ValidationInfo,
+    field_validator,
+)
+
+from sumo_rl_drive.algos import ALGORITHMS
+from sumo_rl_drive.config_files import read_mapping
+from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.experiments.hyperparams import (
+    HyperparameterError,
+    _merge,
+    resolve_hyperparameters,
+)
+from sumo_rl_drive.experiments.run import (
+    DEFAULT_EVAL_EPISODES,
+    DEFAULT_EVAL_EVERY,
+    Device,
+    RunSpec,
+)
+from sumo_rl_drive.experiments.runfiles import RunPaths, run_dir
+
+ANY = "*"
+"""The ``overrides`` key (and per-task mapping key) that applies to every task and algorithm."""
+
+STUDY_FOLDER = ".studies"
+"""Folder under ``--out`` for a study's own files (the Ray runner's storage)."""
+
+
+class StudyError(ValueError):
+    """A study file that is missing, not YAML, or invalid (names the file, key and reason)."""
+
+
+class StudyFileNotFoundError(StudyError, FileNotFoundError):
+    """The study file does not exist."""
+
+
+PerTask = int | dict[str, int]
+"""One positive integer for every task, or a mapping task id -> positive integer (``"*"``:
+the value of the tasks the mapping leaves out)."""
+
+
+class Resources(BaseModel):
+    """What one run (one process) needs."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    cpus: PositiveInt = Field(
+        default=1, description="CPU cores per run [cores]; also the run's torch threads"
+    )
+    gpus: NonNegativeFloat = Field(
+        default=0.0, description="GPUs per run [GPUs, fractions allowed] (Ray only)"
+    )
+
+
+class StudySpec(BaseModel):
+    """A study file: tasks × algorithms × seeds, their budgets and overrides (frozen)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    name: str = Field(
+        pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$",
+        description="study name (letters, digits, '_', '.', '-'); names the study's own folder",
+    )
+    tasks: tuple[str, ...] = Field(min_length=1, description="task ids, e.g. 'LaneKeeping-v0'")
+    algos: tuple[str, ...] = Field(min_length=1, description="algorithm keys, e.g. 'sac'")
+    seeds: tuple[NonNegativeInt, ...] = Field(min_length=1, description="seeds of the runs")
+    steps: PerTask = Field(
+        description="environment steps per run [steps]: one number, or a mapping task -> steps"
+    )
+    eval_every: PerTask = Field(
+        default=DEFAULT_EVAL_EVERY,
+        description="environment steps between checkpoints [steps] (number or task mapping)",
+    )
+    eval_episodes: PerTask = Field(
+        default=DEFAULT_EVAL_EPISODES,
+        description="fixed-seed evaluation episodes per checkpoint (number or task mapping)",
+    )
+    n_envs: PositiveInt = Field(
+        default=1, description="training envs per run (more than 1: one process each)"
+    )
+    overrides: dict[str, dict[str, Any]] = Field(
+        default_factory=dict,
+        description=(
+            "hyperparameter overrides by scope: '*', an algo key, a task id or '<task>/<algo>', "
+            "applied in that order (the more specific wins)"
+        ),
+    )
+    resources: Resources = Field(default_factory=Resources, description="per run")
+    device: Device = Field(default="auto", description="torch device of every run")
+    baseline: bool = Field(
+        default=True,
+        description="evaluate the task's baseline controller at the end of every run",
+    )
+
+    @field_validator("tasks")
+    @classmethod
+    def _check_tasks(cls, value: tuple[str, ...]) -> tuple[str, ...]:
+        for task in value:
+            if task not in ENVS:
+                raise ValueError(f"unknown task {task!r}; known tasks: {', '.join(ENVS)}")
+        return _unique(value, "task")
+
+    @field_validator("algos")
+    @classmethod
+    def _check_algos(cls, value: tuple[str, ...]) -> tuple[str, ...]:
+        for algo in value:
+            if algo not in ALGORITHMS:
+                raise ValueError(f"unknown algorithm {algo!r}; known: {', '.join(ALGORITHMS)}")
+        return _unique(value, "algorithm")
+
+    @field_validator("seeds")
+    @classmethod
+    def _check_seeds(cls, value: tuple[int, ...]) -> tuple[int, ...]:
+        return _unique(value, "seed")
+
+    @field_validator("steps", "eval_every", "eval_episodes", mode="before")
+    @classmethod
+    def _check_per_task(cls, value: object, info: ValidationInfo) -> object:
+        def positive(item: object, where: str) -> None:
+            if isinstance(item, bool) or not isinstance(item, int) or item < 1:
+                raise ValueError(f"{where}expected a positive integer, got {item!r}")
+
+        if isinstance(value, Mapping):
+            tasks = info.data.get("tasks", ())
+            for key, item in value.items():
+                if key != ANY and key not in tasks:
+                    raise ValueError(
+                        f"key {key!r} is not a task of this study (tasks: {', '.join(tasks)}; "
+                        f"'{ANY}' for the others)"
+                    )
+                positive(item, f"{key}: ")
+            missing = [t for t in tasks if t not in value]
+            if missing and ANY not in value:
+                raise ValueError(f"no value for {', '.join(missing)} (add them or a '{ANY}' key)")
+        else:
+            positive(value, "")
+        return value
+
+    @field_validator("overrides")
+    @classmethod
+    def _check_scopes(
+        cls, value: dict[str, dict[str, Any]], info: ValidationInfo
+    ) -> dict[str, dict[str, Any]]:
+        tasks, algos = info.data.get("tasks", ()), info.data.get("algos", ())
+        for key in value:
+            task, sep, algo = key.partition("/")
+            if key == ANY or (not sep and (key in tasks or key in algos)):
+                continue
+            if sep and task in tasks and algo in algos:
+                continue
+            raise ValueError(
+                f"key {key!r} is not '{ANY}', an algorithm of this study ({', '.join(algos)}), "
+                f"a task of this study ({', '.join(tasks)}) or '<task>/<algo>' of both"
+            )
+        return value
+
+    def per_task(self, field: str, task: str) -> int:
+        """The value of ``steps``, ``eval_every`` or ``eval_episodes`` for ``task``."""
+        value: PerTask = getattr(self, field)
+        if isinstance(value, int):
+            return value
+        return value.get(task, value.get(ANY, 0))
+
+    def override_scopes(self, task: str, algo: str) -> tuple[str, ...]:
+        """The ``overrides`` keys that apply to ``(task, algo)``, least specific first."""
+        scopes = (ANY, algo, task, f"{task}/{algo}")
+        return tuple(key for key in scopes if key in self.overrides)
+
+    def overrides_for(self, task: str, algo: str) -> dict[str, Any]:
+        """The overrides of ``(task, algo)``: its scopes merged key by key, at every depth."""
+        merged: dict[str, Any] = {}
+        for key in self.override_scopes(task, algo):
+            merged = _merge(merged, self.overrides[key])
+        return merged
+
+    def runs(self) -> tuple[RunSpec, ...]:
+        """One run per (task, algo, seed), in that order (tasks outermost)."""
+        return tuple(
+            RunSpec(
+                task=task,
+                algo=algo,
+                seed=seed,
+                steps=self.per_task("steps", task),
+                eval_every=self.per_task("eval_every", task),
+                eval_episodes=self.per_task("eval_episodes", task),
+                n_envs=self.n_envs,
+                overrides=self.overrides_for(task, algo),
+                device=self.device,
+                torch_threads=self.resources.cpus,
+                baseline=self.baseline,
+            )
+            for task in self.tasks
+            for algo in self.algos
+            for seed in self.seeds
+        )
+
+    def check_hyperparameters(self, source: str = "study") -> None:
+        """Resolve every (task, algo) pair's file with its overrides.
+
+        Raises:
+            StudyError: a pair whose file is missing or whose overrides are invalid (the first
+                few such pairs, each with the scopes that were applied and the reason).
+        """
+        problems = []
+        for task in self.tasks:
+            for algo in self.algos:
+                try:
+                    resolve_hyperparameters(task, algo, self.overrides_for(task, algo))
+                except HyperparameterError as exc:
+                    scopes = ", ".join(repr(s) for s in self.override_scopes(task, algo))
+                    applied = f" with overrides {scopes}" if scopes else ""
+                    problems.append(f"{task}/{algo}{applied}: {exc}")
+        if problems:
+            shown = problems[:5]
+            more = len(problems) - len(shown)
+            tail = f"\n(and {more} more pairs)" if more else ""
+            raise StudyError(
+                f"{source}: hyperparameters do not resolve:\n" + "\n".join(shown) + tail
+            )
+
+
+_T = TypeVar("_T")
+
+
+def _unique(values: tuple[_T, ...], what: str) -> tuple[_T, ...]:
+    repeated = sorted({str(v) for v in values if values.count(v) > 1})
+    if repeated:
+        raise ValueError(f"{what} listed more than once: {', '.join(repeated)}")
+    return values
+
+
+def _known_keys(loc: tuple[int | str, ...]) -> list[str]:
+    if loc and loc[0] == "resources":
+        return list(Resources.model_fields)
+    return list(StudySpec.model_fields)
+
+
+def validate_study(data: object, source: str = "study") -> StudySpec:
+    """A :class:`StudySpec` from a mapping, its hyperparameters resolved (see
+    :func:`load_study`); ``source`` names it in errors."""
+    try:
+        spec = StudySpec.model_validate(data)
+    except ValidationError as exc:
+        problems = []
+        for err in exc.errors():
+            loc = tuple(err["loc"])
+            key = ".".join(str(k) for k in loc) or "(top level)"
+            reason = err["msg"].removeprefix("Value error, ")
+            if err["type"] == "extra_forbidden":
+                reason = f"unknown key (known keys: {', '.join(_known_keys(loc))})"
+            elif err["type"] not in ("missing", "value_error") and "input" in err and loc:
+                reason = f"{reason} (got {err['input']!r})"
+            problems.append(f"  {key}: {reason}")
+        raise StudyError(f"{source}: invalid study:\n" + "\n".join(problems)) from None
+    spec.check_hyperparameters(source)
+    return spec
+
+
+def load_study(path: str | os.PathLike[str]) -> StudySpec:
+    """Read and validate a study file.
+
+    Raises:
+        StudyFileNotFoundError: the file does not exist.
+        StudyError: not YAML, not a mapping, an unknown or invalid key (the known keys are
+            listed), an unknown task or algorithm (the known ones are listed), or overrides that
+            do not resolve for some (task, algo) pair.
+    """
+    file = Path(path)
+    data = read_mapping(file, StudyError, "study", "study settings", StudyFileNotFoundError)
+    return validate_study(data, str(file))
+
+
+_NL, _END = "\n", "\n..."
+
+
+def flatten_overrides(overrides: Mapping[str, Any], prefix: str = "") -> list[str]:
+    """Nested overrides as ``train --set`` arguments, ``a.b=<value in YAML flow style>``.
+
+    >>> flatten_overrides({"learning_starts": 100, "policy_kwargs": {"net_arch": [32, 32]}})
+    ['learning_starts=100', 'policy_kwargs.net_arch=[32, 32]']
+    """
+    out = []
+    for key, value in overrides.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping) and value:
+            out.extend(flatten_overrides(value, f"{name}."))
+        else:
+            text = yaml.safe_dump(value, default_flow_style=True, width=math.inf)
+            out.append(f"{name}={text.removesuffix(_NL).removesuffix(_END)}")
+    return out
+
+
+def train_args(run: RunSpec, out: str | os.PathLike[str]) -> list[str]:
+    """The arguments of ``sumo-rl-drive`` that train ``run`` into ``out`` (made absolute)."""
+    args = [
+        "train",
+        "--task", run.task,
+        "--algo", run.algo,
+        "--seed", str(run.seed),
+        "--steps", str(run.steps),
+        "--eval-every", str(run.eval_every),
+        "--eval-episodes", str(run.eval_episodes),
+        "--n-envs", str(run.n_envs),
+    ]  # fmt: skip
+    for item in flatten_overrides(run.overrides):
+        args += ["--set", item]
+    args += ["--out", str(Path(out).absolute()), "--device", run.device]
+    if run.torch_threads is not None:
+        args += ["--threads", str(run.torch_threads)]
+    if not run.baseline:
+        args.append("--no-baseline")
+    return [*args, "--resume", "--no-progress"]
+
+
+def train_command(
+    run: RunSpec, out: str | os.PathLike[str], python: str | None = None
+) -> list[str]:
+    """``python -m sumo_rl_drive.cli train ... --resume`` for ``run`` (python: this one)."""
+    return [python or sys.executable, "-m", "sumo_rl_drive.cli", *train_args(run, out)]
+
+
+def run_label(run: RunSpec) -> str:
+    """``<task>/<algo>/seed<S>``."""
+    return f"{run.task}/{run.algo}/seed{run.seed}"
+
+
+def log_path(run: RunSpec, out: str | os.PathLike[str]) -> Path:
+    """The log of a run's processes, next to its folder: ``<out>/<task>/<algo>/seed<S>.log``."""
+    folder = run_dir(out, run.task, run.algo, run.seed)
+    return folder.with_name(folder.name + ".log")
+
+
+def is_finished(run: RunSpec, out: str | os.PathLike[str]) -> bool:
+    """Whether the run's folder holds its summary (``result.json``)."""
+    return RunPaths(run_dir(out, run.task, run.algo, run.seed)).result.is_file()
+
+
+def study_dir(spec: StudySpec, out: str | os.PathLike[str]) -> Path:
+    """The study's own folder, ``<out>/.studies/<name>`` (never inside a run folder)."""
+    return Path(out) / STUDY_FOLDER / spec.name
+
+
+def process_env(threads: int, base: Mapping[str, str] | None = None) -> dict[str, str]:
+    """The environment of a run's process: ``base`` (default ``os.environ``) with the BLAS and
+    OpenMP thread counts set to the run's cores."""
+    env = dict(os.environ if base is None else base)
+    for name in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        env[name] = str(threads)
+    return env
+
+
+__all__ = [
+    "ANY",
+    "STUDY_FOLDER",
+    "PerTask",
+    "Resources",
+    "StudyError",
+    "StudyFileNotFoundError",
+    "StudySpec",
+    "flatten_overrides",
+    "is_finished",
+    "load_study",
+    "log_path",
+    "process_env",
+    "run_label",
+    "study_dir",
+    "train_args",
+    "train_command",
+    "validate_study",
+]
