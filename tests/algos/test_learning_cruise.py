@@ -1,14 +1,15 @@
 """Slow learning check: IQN is at least as good as QR-DQN on CruiseControl-v0 (discrete).
 
-Both are built from their hyperparameter files (``train/CruiseControl-v0/{iqn,qrdqn}.yaml``) by
-:func:`sumo_rl_drive.experiments.hyperparams.make_model`, with the same seeds and the same budget of 30,000
+Both train through the experiment runner (:func:`sumo_rl_drive.experiments.train_run`, as
+``sumo-rl-drive train`` does) from their hyperparameter files
+(``train/CruiseControl-v0/{iqn,qrdqn}.yaml``), with the same seeds and the same budget of 30,000
 steps. The files' schedule is meant for runs of 10^6 steps (at their learning rate of 5e-5 neither
 algorithm moves in 30,000 steps), so both get the same four short-budget overrides: learning rate
 1e-3, learning from step 1,000, the target network copied every 1,000 steps and ε decayed over the
-first 20 % of the run. Evaluation: the deterministic policy on the five fixed seeds of
-``sumo_rl_drive.experiments.evaluation.EVAL_SEEDS``, mean reward per step (rewards are in [0, 1]; the PID
-baseline reaches 0.80), averaged over three training seeds: single runs of either algorithm swing
-by more than the gap between them.
+first 20 % of the run. Evaluation: the run's checkpoints at step 0 and at the end, the
+deterministic policy on the five fixed seeds 1000-1004, mean reward per step (rewards are in
+[0, 1]; the PID baseline reaches 0.80), averaged over three training seeds: single runs of either
+algorithm swing by more than the gap between them.
 
 The measured figures are in ``docs/algorithms/hyperparameters.md``. Run with
 ``pytest -m slow tests/algos/test_learning_cruise.py -s`` (about 15 minutes on two cores).
@@ -16,16 +17,13 @@ The measured figures are in ``docs/algorithms/hyperparameters.md``. Run with
 
 from __future__ import annotations
 
-import time
+from pathlib import Path
 from typing import Any
 
-import gymnasium as gym
 import pytest
-import torch as th
-from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
-from sumo_rl_drive.experiments.hyperparams import make_model
-from sumo_rl_drive.experiments.evaluation import EVAL_SEEDS, EvalResult, run_episodes
+from sumo_rl_drive.experiments import RunSpec, train_run
+from sumo_rl_drive.experiments.runfiles import RunPaths, read_csv
 
 TASK = "CruiseControl-v0"
 STEPS = 30_000
@@ -38,46 +36,28 @@ SHORT_BUDGET: dict[str, Any] = {
 }
 
 
-def evaluate(model: OffPolicyAlgorithm) -> EvalResult:
-    """The model's deterministic policy on the fixed evaluation seeds."""
-    env = gym.make(f"sumo_rl_drive/{TASK}", action_type="discrete")
-    try:
-        return run_episodes(env, lambda obs: model.predict(obs, deterministic=True)[0], EVAL_SEEDS)
-    finally:
-        env.close()
-
-
-def train_and_evaluate(algo: str, seed: int) -> tuple[EvalResult, EvalResult, float]:
-    """Evaluation before and after ``STEPS`` steps of learning, and the learning time [s]."""
-    model = make_model(TASK, algo, seed=seed, device="cpu", **SHORT_BUDGET)
-    before = evaluate(model)
-    start = time.perf_counter()
-    model.learn(total_timesteps=STEPS)
-    wall = time.perf_counter() - start
-    train_env = model.get_env()
-    assert train_env is not None
-    train_env.close()
-    return before, evaluate(model), wall
-
-
 @pytest.mark.slow
 @pytest.mark.timeout(3600)
-def test_iqn_at_least_as_good_as_qrdqn_on_cruise_control() -> None:
-    th.set_num_threads(1)
+def test_iqn_at_least_as_good_as_qrdqn_on_cruise_control(tmp_path: Path) -> None:
     means = {}
     for algo in ("qrdqn", "iqn"):
         after_seeds = []
         for seed in SEEDS:
-            before, after, wall = train_and_evaluate(algo, seed)
+            spec = RunSpec(
+                task=TASK, algo=algo, seed=seed, steps=STEPS, eval_every=STEPS,
+                eval_episodes=5, overrides=SHORT_BUDGET, device="cpu", torch_threads=1,
+                baseline=False,
+            )  # fmt: skip
+            result = train_run(spec, tmp_path, progress=False)
+            before, after = read_csv(RunPaths(Path(result.folder)).evaluations)
+            untrained, trained = float(before["reward_per_step"]), result.final["reward_per_step"]
             print(
-                f"{algo} seed {seed}: mean reward per step {before.mean_reward_per_step:.4f} "
-                f"untrained -> {after.mean_reward_per_step:.4f} after {STEPS} steps "
-                f"({wall:.0f} s); termination rate {after.termination_rate:.2f}"
+                f"{algo} seed {seed}: mean reward per step {untrained:.4f} untrained -> "
+                f"{trained:.4f} after {STEPS} steps ({result.wall_s:.0f} s); termination rate "
+                f"{result.final['termination_rate']:.2f}"
             )
-            assert after.mean_reward_per_step > before.mean_reward_per_step, (
-                f"{algo} seed {seed} did not learn"
-            )
-            after_seeds.append(after.mean_reward_per_step)
+            assert trained > untrained, f"{algo} seed {seed} did not learn"
+            after_seeds.append(trained)
         means[algo] = sum(after_seeds) / len(after_seeds)
         print(f"{algo}: mean over seeds {SEEDS}: {means[algo]:.4f}")
     assert means["iqn"] >= means["qrdqn"]
