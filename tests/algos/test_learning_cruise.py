@@ -49,7 +49,8 @@ def test_iqn_at_least_as_good_as_qrdqn_on_cruise_control(tmp_path: Path) -> None
                 baseline=False,
             )  # fmt: skip
             result = train_run(spec, tmp_path, progress=False)
-            before, after = read_csv(RunPaths(Path(result.folder)).evaluations)
+            before, last = read_csv(RunPaths(Path(result.folder)).evaluations)
+            assert int(last["env_steps"]) == STEPS
             untrained, trained = float(before["reward_per_step"]), result.final["reward_per_step"]
             print(
                 f"{algo} seed {seed}: mean reward per step {untrained:.4f} untrained -> "
