@@ -455,7 +455,6 @@ def build_parser() -> argparse.ArgumentParser:
     tr.set_defaults(func=_cmd_train)
 
     _add_study_parser(sub)
-    _add_report_parser(sub)
 
     rec = sub.add_parser(
         "record",
