@@ -339,8 +339,9 @@ def _cmd_record(args: argparse.Namespace) -> int:
         console.print(
             f"wrote {r.path} ({r.frames} frames, {r.size[1]}x{r.size[0]}, {record.FPS} fps): "
             f"{r.driver}, seed {r.seed}, {r.steps} steps, return {r.episode_return:.3f}, "
-            f"{r.ending}"
-        )
+            f"{r.ending}",
+            markup=False, highlight=False, soft_wrap=True,
+        )  # fmt: skip
     else:
         steps = record.SNAPSHOT_STEPS if args.steps is None else args.steps
         for path in record.snapshot(driver, out, args.seed, steps):
