@@ -30,8 +30,8 @@ Statistic = Literal["iqm", "mean", "median"]
 """How runs are aggregated at one point: interquartile mean, mean or median."""
 
 BOOTSTRAP_SEED = 0
-"""Seed of every bootstrap (a fresh ``RandomState(BOOTSTRAP_SEED)`` per estimate, so an estimate
-depends on its data only, not on what was computed before it)."""
+"""Seed of every bootstrap, set afresh for each estimate, so that an estimate depends on its
+data only, not on what was computed before it."""
 CONFIDENCE = 0.95
 """Coverage of the confidence intervals."""
 DEFAULT_REPS = 2000
@@ -116,16 +116,24 @@ def _estimates(
     scores: dict[str, Any], func: Callable[..., Any], reps: int, confidence: float, seed: int
 ) -> tuple[dict[str, Any], dict[str, Any]]:
     library, _ = _rliable()
-    with warnings.catch_warnings():
-        # rliable hands arch a RandomState through the deprecated ``random_state`` keyword
-        warnings.filterwarnings("ignore", message="random_state is deprecated")
-        return library.get_interval_estimates(  # type: ignore[no-any-return]
-            scores,
-            func,
-            reps=reps,
-            confidence_interval_size=confidence,
-            random_state=np.random.RandomState(seed),
-        )
+    # rliable 1.2's stratified bootstraps draw their resamples from NumPy's global generator
+    # (``np.random.choice`` in ``update_indices``), whatever ``random_state`` says: seed it
+    # here, and give the caller's global state back afterwards.
+    saved = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        with warnings.catch_warnings():
+            # rliable hands arch a RandomState through the deprecated ``random_state`` keyword
+            warnings.filterwarnings("ignore", message="random_state is deprecated")
+            return library.get_interval_estimates(  # type: ignore[no-any-return]
+                scores,
+                func,
+                reps=reps,
+                confidence_interval_size=confidence,
+                random_state=np.random.RandomState(seed),
+            )
+    finally:
+        np.random.set_state(saved)
 
 
 def interval_estimate(

@@ -47,6 +47,21 @@ def test_interval_contains_the_point_and_is_reproducible() -> None:
     assert first.format(".2f") == f"0.25 [{first.low:.2f}, {first.high:.2f}]"
 
 
+def test_bootstrap_ignores_and_keeps_the_global_generator() -> None:
+    # rliable 1.2 resamples with np.random's global state: the estimate seeds it itself
+    values = [0.3, 0.1, 0.9, 0.4, 0.2]
+    np.random.seed(123)
+    first = interval_estimate(values, reps=REPS)
+    np.random.seed(7)
+    expected_next = np.random.rand()
+    np.random.seed(7)
+    assert interval_estimate(values, reps=REPS) == first
+    assert probability_of_improvement(values, [0.25], reps=REPS) == probability_of_improvement(
+        values, [0.25], reps=REPS
+    )
+    assert np.random.rand() == expected_next  # the caller's global state is given back
+
+
 def test_interval_of_one_seed_is_the_value() -> None:
     assert interval_estimate([0.7], reps=50) == Estimate(0.7, 0.7, 0.7, 1)
 
