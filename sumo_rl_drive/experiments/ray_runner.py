@@ -22,6 +22,7 @@ import json
 import os
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -167,31 +168,51 @@ def run_ray(
             raise StudyError(f"a run asks for {cpus} CPUs, the local Ray has {num_cpus}")
     root.mkdir(parents=True, exist_ok=True)
 
-    class Events(tune.Callback):  # type: ignore[misc]
-        def on_trial_start(self, iteration: int, trials: list[Any], trial: Any, **kw: Any) -> None:
-            label = trial.config["run"]["label"]
+    def event(kind: str, run: dict[str, Any]) -> None:
+        label = run["label"]
+        if kind == "start":
             attempts[label] = attempts.get(label, 0) + 1
             state["running"] += 1
-            note(f"started {label} (log {trial.config['run']['log']})", counts())
+            note(f"started {label} (log {run['log']})", counts())
+            return
+        state["running"] -= 1
+        if kind == "recover":
+            note(f"retrying {label} after a failure (log {run['log']})", counts())
+        elif kind == "complete":
+            state["done"] += 1
+            note(f"finished {label}", counts())
+        else:
+            state["failed"] += 1
+            note(f"FAILED {label} (log {run['log']}): {last_line(Path(run['log']))}", counts())
+
+    class Events(tune.Callback):  # type: ignore[misc]
+        """Forwards trial events to ``event`` (in this process; dropped when Tune pickles it)."""
+
+        def __init__(self, sink: Callable[[str, dict[str, Any]], None]) -> None:
+            self.sink: Callable[[str, dict[str, Any]], None] | None = sink
+
+        def __getstate__(self) -> dict[str, Any]:
+            return {"sink": None}
+
+        def _send(self, kind: str, trial: Any) -> None:
+            if self.sink is not None:
+                self.sink(kind, trial.config["run"])
+
+        def on_trial_start(self, iteration: int, trials: list[Any], trial: Any, **kw: Any) -> None:
+            self._send("start", trial)
 
         def on_trial_recover(
             self, iteration: int, trials: list[Any], trial: Any, **kw: Any
         ) -> None:
-            state["running"] -= 1
-            note(f"retrying {trial.config['run']['label']} after a failure", counts())
+            self._send("recover", trial)
 
         def on_trial_complete(
             self, iteration: int, trials: list[Any], trial: Any, **kw: Any
         ) -> None:
-            state["running"] -= 1
-            state["done"] += 1
-            note(f"finished {trial.config['run']['label']}", counts())
+            self._send("complete", trial)
 
         def on_trial_error(self, iteration: int, trials: list[Any], trial: Any, **kw: Any) -> None:
-            state["running"] -= 1
-            state["failed"] += 1
-            run = trial.config["run"]
-            note(f"FAILED {run['label']} (log {run['log']})", counts())
+            self._send("error", trial)
 
     started_here = not ray.is_initialized()
     if started_here:
@@ -214,7 +235,7 @@ def run_ray(
                 storage_path=str((study_dir(spec, root) / "ray").absolute()),
                 failure_config=tune.FailureConfig(max_failures=max_failures),
                 verbose=0,
-                callbacks=[Events()],
+                callbacks=[Events(event)],
             ),
         )
         grid = tuner.fit()
