@@ -13,7 +13,7 @@ steps:                     # [environment steps] per run
   CruiseControl-v0: 2000
   LaneKeepingPixels-v0: 1000   # every update runs the CNN: the slow part of this study
 eval_every: 1000           # [environment steps] between checkpoints
-eval_episodes: 2           # fixed-seed evaluation episodes per checkpoint
+eval_episodes: 1           # fixed-seed evaluation episodes per checkpoint
 resources:
   cpus: 1                  # one core (and one torch thread) per run
 overrides:
@@ -23,9 +23,11 @@ overrides:
     batch_size: 32
     policy_kwargs:
       net_arch: [64]
+  sac:                     # one update every 2 steps (SAC's default: every step)
+    train_freq: 2
   LaneKeepingPixels-v0:    # the pixel task: fewer, smaller updates and a small CNN embedding
     batch_size: 16
-    train_freq: 4          # one update every 4 steps (DQN's default; SAC's is 1)
+    train_freq: 8          # one update every 8 steps (wins over sac's 2; DQN's default: 4)
     policy_kwargs:
       features_extractor_kwargs:
         cnn_output_dim: 32
