@@ -250,6 +250,8 @@ def _cmd_study(args: argparse.Namespace) -> int:
 
     spec = load_study(args.spec)
     runs = spec.runs()
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers must be at least 1, got {args.workers}")
     if args.dry_run:
         for run in runs:
             mark = "# finished, skipped: " if is_finished(run, args.out) else ""
@@ -261,16 +263,21 @@ def _cmd_study(args: argparse.Namespace) -> int:
         f"study {spec.name}: {len(runs)} runs on {where}; run folders in "
         f"{Path(args.out).absolute()}"
     )
-    with live_summary(console, spec.name) as on_event:
-        if args.ray is None:
-            report = run_local(spec, args.out, args.workers or 1, on_event=on_event)
-        else:
-            from sumo_rl_drive.experiments.ray_runner import run_ray
+    try:
+        with live_summary(console, spec.name) as on_event:
+            if args.ray is None:
+                workers = 1 if args.workers is None else args.workers
+                report = run_local(spec, args.out, workers, on_event=on_event)
+            else:
+                from sumo_rl_drive.experiments.ray_runner import run_ray
 
-            report = run_ray(
-                spec, args.out, args.ray or None, workers=args.workers,
-                max_failures=args.max_failures, on_event=on_event,
-            )  # fmt: skip
+                report = run_ray(
+                    spec, args.out, args.ray or None, workers=args.workers,
+                    max_failures=args.max_failures, on_event=on_event,
+                )  # fmt: skip
+    except KeyboardInterrupt:
+        console.print(f"study {spec.name} interrupted: the same command resumes it")
+        return 130
     report.write(study_dir(spec, args.out) / "report.json")
     failed = report.of("failed")
     console.print(

@@ -17,6 +17,7 @@ import contextlib
 import dataclasses
 import datetime
 import json
+import os
 import shlex
 import signal
 import subprocess
@@ -24,7 +25,7 @@ import sys
 import threading
 import time
 from collections import deque
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import IO, Any, Literal, NamedTuple
 
@@ -35,7 +36,6 @@ from sumo_rl_drive.experiments.study import (
     StudySpec,
     is_finished,
     log_path,
-    process_env,
     run_label,
     train_command,
 )
@@ -124,6 +124,15 @@ def last_line(log: Path) -> str:
         return ""
     lines = [line.strip() for line in tail.splitlines() if line.strip()]
     return lines[-1] if lines else ""
+
+
+def process_env(threads: int, base: Mapping[str, str] | None = None) -> dict[str, str]:
+    """The environment of a run's process: ``base`` (default ``os.environ``) with the BLAS and
+    OpenMP thread counts set to the run's cores."""
+    env = dict(os.environ if base is None else base)
+    for name in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        env[name] = str(threads)
+    return env
 
 
 def die_with_parent() -> Callable[[], None] | None:
@@ -315,6 +324,7 @@ __all__ = [
     "live_summary",
     "log_header",
     "outcome_of",
+    "process_env",
     "run_local",
     "skipped",
 ]

@@ -35,6 +35,7 @@ from sumo_rl_drive.experiments.local_runner import (
     last_line,
     log_header,
     outcome_of,
+    process_env,
     skipped,
 )
 from sumo_rl_drive.experiments.run import RunSpec
@@ -44,7 +45,6 @@ from sumo_rl_drive.experiments.study import (
     StudySpec,
     is_finished,
     log_path,
-    process_env,
     run_label,
     study_dir,
     train_args,
@@ -143,6 +143,8 @@ def run_ray(
         StudyError: a run needs more CPUs than the local Ray has.
     """
     ray, tune = _import_ray()
+    if workers is not None and workers < 1:
+        raise StudyError(f"--workers must be at least 1, got {workers}")
     if max_failures < 0:
         raise StudyError(f"--max-failures must be 0 or more, got {max_failures}")
     root = Path(out).absolute()
@@ -185,7 +187,9 @@ def run_ray(
             state["failed"] += 1
             note(f"FAILED {label} (log {run['log']}): {last_line(Path(run['log']))}", counts())
 
-    class Events(tune.Callback):  # type: ignore[misc]
+    callback: Any = tune.Callback
+
+    class Events(callback):
         """Forwards trial events to ``event`` (in this process; dropped when Tune pickles it)."""
 
         def __init__(self, sink: Callable[[str, dict[str, Any]], None]) -> None:

@@ -375,15 +375,6 @@ def study_dir(spec: StudySpec, out: str | os.PathLike[str]) -> Path:
     return Path(out) / STUDY_FOLDER / spec.name
 
 
-def process_env(threads: int, base: Mapping[str, str] | None = None) -> dict[str, str]:
-    """The environment of a run's process: ``base`` (default ``os.environ``) with the BLAS and
-    OpenMP thread counts set to the run's cores."""
-    env = dict(os.environ if base is None else base)
-    for name in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-        env[name] = str(threads)
-    return env
-
-
 __all__ = [
     "ANY",
     "STUDY_FOLDER",
@@ -396,7 +387,6 @@ __all__ = [
     "is_finished",
     "load_study",
     "log_path",
-    "process_env",
     "run_label",
     "study_dir",
     "train_args",
