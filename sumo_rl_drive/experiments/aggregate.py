@@ -245,8 +245,10 @@ def curve_band(
     Args:
         x: the grid, shape (points,).
         matrix: one row per run, shape (runs, points); NaN where a run has no value. Each point
-            is aggregated over the runs that have a value there; points covered by the same runs
-            share one bootstrap (the same resamples of runs along the curve).
+            is aggregated over the runs that have a value there, and bootstrapped on its own
+            (rliable resamples the runs of every point apart); points whose runs hold the same
+            values (a stretch of a piecewise-constant curve) share one estimate, so that a band
+            is constant where the curves are.
         statistic: the aggregate at each point.
     """
     grid = np.asarray(x, dtype=np.float64)
@@ -254,21 +256,22 @@ def curve_band(
     if values.ndim != 2 or values.shape[1] != grid.shape[0]:
         raise ValueError(f"matrix must be (runs, {grid.shape[0]}), got {values.shape}")
     column = _column_aggregator(statistic)
-    center = np.full(grid.shape, np.nan)
-    low = np.full(grid.shape, np.nan)
-    high = np.full(grid.shape, np.nan)
     covered = np.isfinite(values)
     runs = covered.sum(axis=0).astype(np.int64)
+    # one estimate per distinct column (no value: +inf, which no finite score equals)
+    distinct, inverse = np.unique(np.where(covered, values, np.inf).T, axis=0, return_inverse=True)
+    found = np.full((3, distinct.shape[0]), np.nan)  # center, low, high per distinct column
+    has = np.isfinite(distinct)  # (distinct columns, runs)
     patterns: dict[bytes, list[int]] = {}
-    for point in range(grid.shape[0]):
-        if runs[point]:
-            patterns.setdefault(covered[:, point].tobytes(), []).append(point)
-    for points in patterns.values():
-        rows = covered[:, points[0]]
-        block = values[np.ix_(rows, points)][:, None, :]  # runs x 1 task x points
+    for index in range(distinct.shape[0]):
+        if has[index].any():
+            patterns.setdefault(has[index].tobytes(), []).append(index)
+    for indices in patterns.values():
+        block = distinct[np.ix_(indices, has[indices[0]])].T[:, None, :]  # runs x 1 x columns
         estimates, intervals = _estimates({"c": block}, column, reps, confidence, seed)
-        center[points] = estimates["c"]
-        low[points], high[points] = np.asarray(intervals["c"]).reshape(2, len(points))
+        found[0, indices] = estimates["c"]
+        found[1:, indices] = np.asarray(intervals["c"]).reshape(2, len(indices))
+    center, low, high = found[:, np.asarray(inverse).reshape(-1)]
     return CurveBand(grid, center, low, high, runs)
 
 

@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from sumo_rl_drive.experiments.aggregate import (
+    CONFIDENCE,
     DEFAULT_REPS,
     CurveBand,
     curve_band,
@@ -77,20 +78,26 @@ def evaluation_curve(
     x: str = "env_steps",
     *,
     reps: int = DEFAULT_REPS,
-    split_ends: bool = False,
+    hold_finished: bool = False,
 ) -> CurveBand:
     """The mean over runs of an ``evaluations.csv`` column against ``env_steps`` or ``wall_s``.
 
-    The grid is the union of the runs' checkpoints (and, with ``split_ends``, the points just
-    after each run's last one); a run holds its last evaluation between its own checkpoints
-    (piecewise constant) and has no value after its last one.
+    The grid is the union of the runs' checkpoints; a run holds its last evaluation between its
+    own checkpoints (piecewise constant) and has no value after its last one. With
+    ``hold_finished`` (the curve against training time) a finished run keeps its final value up
+    to the end of the slowest run: its final policy is there from then on; a partial run still
+    ends at its last checkpoint (and the grid gets the point just after it, so that a
+    ``steps-post`` drawing changes its runs exactly there).
     """
+    lasts = [float(run.evaluations.column(x)[-1]) for run in runs]
     grid = _union([run.evaluations.column(x) for run in runs])
-    if split_ends:
-        grid = _with_ends(grid, [float(run.evaluations.column(x)[-1]) for run in runs])
+    ends = list(lasts)
+    if hold_finished:
+        ends = [max(lasts) if run.finished else last for run, last in zip(runs, lasts, strict=True)]
+        grid = _with_ends(grid, [e for run, e in zip(runs, ends, strict=True) if not run.finished])
     rows = [
-        piecewise_constant(run.evaluations.column(x), run.evaluations.column(column), grid)
-        for run in runs
+        piecewise_constant(run.evaluations.column(x), run.evaluations.column(column), grid, end)
+        for run, end in zip(runs, ends, strict=True)
     ]
     return curve_band(grid, np.array(rows).reshape(len(runs), grid.size), "mean", reps=reps)
 
@@ -139,9 +146,9 @@ def plot_curves(
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.ticker import EngFormatter, PercentFormatter
+    from matplotlib.ticker import EngFormatter, MaxNLocator, PercentFormatter
 
-    fig, ax = plt.subplots(figsize=(7.5, 4.2), dpi=120)
+    fig, ax = plt.subplots(figsize=(9.0, 4.2), dpi=110)
     try:
         drawstyle = "steps-post" if steps else "default"
         for s in series:
@@ -161,14 +168,17 @@ def plot_curves(
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         if x_scale == 1.0 and "steps" in xlabel:
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
             ax.xaxis.set_major_formatter(EngFormatter(sep=""))
         if rate:
             ax.yaxis.set_major_formatter(PercentFormatter(1.0))
             ax.set_ylim(-0.04, 1.04)
-        ax.set_xlim(left=0)
+        ends = [np.nanmax(s.band.x[np.isfinite(s.band.center)], initial=0.0) for s in series]
+        right = max(ends, default=0.0) / x_scale
+        ax.set_xlim(0, right * 1.03 if right > 0 else 1.0)  # one checkpoint at 0: a unit axis
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="best", framealpha=0.85)
-        fig.tight_layout()
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+        fig.tight_layout()  # room for the tick labels and the legend at the right
         path.parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(path)
     finally:
@@ -180,7 +190,7 @@ def _checkpoint_series(
     label: str, runs: Sequence[Run], column: str, color: Any, reps: int
 ) -> Series:
     """A column against training time, its checkpoints marked."""
-    band = evaluation_curve(runs, column, "wall_s", reps=reps, split_ends=True)
+    band = evaluation_curve(runs, column, "wall_s", reps=reps, hold_finished=True)
     marks = np.isin(band.x, _union([run.evaluations.wall_s for run in runs]))
     return Series(label, band, color, marks)
 
@@ -213,7 +223,7 @@ def task_figures(
     trained = {a: [r for r in rs if len(r.episodes)] for a, rs in runs.items()}
     trained = {a: rs for a, rs in trained.items() if rs}
     figures: list[Figure] = []
-    band = "mean and 95 % bootstrap CI over seeds"
+    band = f"mean and {CONFIDENCE:.0%} bootstrap CI over seeds"
 
     def add(kind: str, title: str, series: list[Series], **kwargs: Any) -> None:
         if not series:

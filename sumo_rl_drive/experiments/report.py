@@ -57,8 +57,9 @@ class AlgoSummary:
     """Seeds among them whose run has no ``result.json``."""
     unevaluated: tuple[int, ...]
     """Seeds of runs that have no evaluation yet (not aggregated)."""
-    steps: tuple[int, int]
-    """Fewest and most environment steps of the last evaluations [steps]."""
+    steps: tuple[int, int] | None
+    """Fewest and most environment steps of the last evaluations (none: no seed evaluated)
+    [steps]."""
     final: dict[str, Estimate] = field(default_factory=dict)
     """By ``evaluations.csv`` column: IQM and 95 % CI over seeds of the last evaluation."""
 
@@ -112,13 +113,13 @@ def summarize_algo(
         for column in columns
         if evaluated
     }
-    reached = [run.steps_reached for run in evaluated] or [0]
+    reached = [run.steps_reached for run in evaluated]
     return AlgoSummary(
         algo,
         tuple(run.seed for run in evaluated),
         tuple(run.seed for run in evaluated if not run.finished),
         tuple(run.seed for run in runs if not len(run.evaluations)),
-        (min(reached), max(reached)),
+        (min(reached), max(reached)) if reached else None,
         final,
     )
 
@@ -163,7 +164,10 @@ def summarize_task(
     return rows, improvements
 
 
-def _steps(low: int, high: int) -> str:
+def _steps(steps: tuple[int, int] | None) -> str:
+    if steps is None:
+        return "–"
+    low, high = steps
     return f"{low:,}" if low == high else f"{low:,}–{high:,}"
 
 
@@ -211,7 +215,7 @@ def task_markdown(
     )
     lines.append("")
     rows = [
-        [f"{row.algo}", _seeds(row), _steps(*row.steps)]
+        [f"{row.algo}", _seeds(row), _steps(row.steps)]
         + [_estimate(row.final.get(c), c, metric) for c in columns]
         for row in summary.algos
     ]
@@ -228,7 +232,7 @@ def task_markdown(
     if summary.improvements:
         lines += ["", f"### Probability of improvement (final {metric.label})", ""]
         lines += _table(
-            ["X", "Y", "P(X > Y) [95 % CI]", "seeds X / Y"],
+            ["X", "Y", f"P(X > Y) [{CONFIDENCE:.0%} CI]", "seeds X / Y"],
             [
                 [imp.x, imp.y, imp.estimate.format(".2f"), f"{imp.estimate.n} / {imp.runs_y}"]
                 for imp in summary.improvements

@@ -56,6 +56,10 @@ METRICS: dict[str, Metric] = {
 """The metrics a report can be made over (``--metric``)."""
 
 _SEED_FOLDER = re.compile(r"seed(\d+)")
+_SEED_LOG = re.compile(r"seed(\d+)\.log")
+"""The log a study's runner writes next to a run folder (``seed<S>.log``): known, not a note."""
+STUDY_FOLDER = ".studies"
+"""Where ``sumo-rl-drive study`` keeps its records inside RUNS_DIR: known, not a task."""
 _RUN_KEYS: dict[str, type] = {
     "task": str,
     "algo": str,
@@ -329,7 +333,9 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
 
     Args:
         root: the folder of all runs (``sumo-rl-drive train --out``).
-        skip: folders to pass over without a note (the report's own output folder).
+        skip: folders to pass over without a note (the report's own output folder); a
+            study's records (:data:`STUDY_FOLDER`) and run logs (``seed<S>.log``) are passed
+            over too.
 
     Raises:
         ReportError: ``root`` is missing or holds no run; a run folder cannot be read.
@@ -341,7 +347,7 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
     notes: list[str] = []
     runs: list[Run] = []
     for task_dir in _entries(root):
-        if task_dir.resolve() in skipped:
+        if task_dir.resolve() in skipped or task_dir.name == STUDY_FOLDER:
             continue
         if not task_dir.is_dir():
             notes.append(f"{task_dir}: a file where task folders are expected; skipped")
@@ -360,6 +366,8 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
             if not seed_dirs:
                 notes.append(f"{algo_dir}: an empty algorithm folder")
             for seed_dir in seed_dirs:
+                if seed_dir.is_file() and _SEED_LOG.fullmatch(seed_dir.name):
+                    continue
                 if not seed_dir.is_dir() or not _SEED_FOLDER.fullmatch(seed_dir.name):
                     what = "folder" if seed_dir.is_dir() else "file"
                     notes.append(f"{seed_dir}: a {what} that is not a seed<S> run folder; skipped")
@@ -377,6 +385,7 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
 
 __all__ = [
     "METRICS",
+    "STUDY_FOLDER",
     "Baseline",
     "Evaluations",
     "Metric",

@@ -115,6 +115,19 @@ def test_training_curve_mean_across_runs_by_hand() -> None:
     np.testing.assert_allclose(band.low[[1, 4, 5]], band.center[[1, 4, 5]])  # one run: no band
 
 
+def test_band_is_constant_where_the_curves_are() -> None:
+    # rliable resamples every point apart; equal columns share one estimate, so no flicker
+    rng = np.random.default_rng(0)
+    steps = rng.normal(size=(5, 4))
+    matrix = np.repeat(steps, 50, axis=1)  # 4 stretches of 50 equal points
+    band = curve_band(np.arange(200), matrix, reps=REPS)
+    for stretch in range(4):
+        part = slice(50 * stretch, 50 * (stretch + 1))
+        assert np.unique(band.low[part]).size == 1 and np.unique(band.high[part]).size == 1
+        assert band.center[part][0] == pytest.approx(steps[:, stretch].mean())
+        assert band.low[part][0] < band.center[part][0] < band.high[part][0]
+
+
 def test_curve_band_iqm_and_median() -> None:
     matrix = np.array([[1.0, 1.0], [2.0, 2.0], [3.0, 3.0], [4.0, 40.0]])
     assert curve_band([0, 1], matrix, "iqm", reps=REPS).center.tolist() == [2.5, 2.5]

@@ -14,7 +14,7 @@ import yaml
 
 from sumo_rl_drive.cli import main
 from sumo_rl_drive.experiments.aggregate import interval_estimate
-from sumo_rl_drive.experiments.figures import training_band
+from sumo_rl_drive.experiments.figures import evaluation_curve, training_band
 from sumo_rl_drive.experiments.report import Report, ReportError, write_report
 from sumo_rl_drive.experiments.runfiles import (
     EPISODE_FIELDS,
@@ -134,6 +134,10 @@ def _ci(values: list[float], spec: str = ".3f") -> str:
 
 
 def test_discovery_loads_runs_and_notes_odd_folders(study: Path) -> None:
+    # what sumo-rl-drive study writes beside the runs is known: no note
+    (study / ".studies" / "smoke").mkdir(parents=True)
+    (study / ".studies" / "smoke" / "report.json").write_text("{}")
+    (study / CC / "sac" / "seed0.log").write_text("a run's log\n")
     runset = discover_runs(study)
     assert runset.tasks() == [CC, NAV]
     by_algo = runset.of_task(CC)
@@ -147,6 +151,7 @@ def test_discovery_loads_runs_and_notes_odd_folders(study: Path) -> None:
     notes = " ".join(runset.notes)
     assert f"{study / 'notes.txt'}: a file where task folders" in notes
     assert f"{study / CC / 'sac' / 'old_try'}: a folder that is not a seed<S>" in notes
+    assert len(runset.notes) == 2
 
 
 def test_training_curve_of_the_fixture_by_hand(study: Path) -> None:
@@ -160,6 +165,30 @@ def test_training_curve_of_the_fixture_by_hand(study: Path) -> None:
     late = band.x >= 700
     assert (band.low[late] <= 0.5).all() and (band.high[late] >= 0.5).all()
     assert (band.low[late] >= 0.2).all() and (band.high[late] <= 0.8).all()  # within the seeds
+
+
+def test_learning_curve_against_time_holds_finished_runs(study: Path) -> None:
+    runs = discover_runs(study).of_task(CC)
+    # sac seed s: checkpoints at 0, 10 (s + 1), 20 (s + 1) s; all finished
+    by_time = evaluation_curve(runs["sac"], "reward_per_step", "wall_s", hold_finished=True)
+    assert by_time.x[-1] == 80 and by_time.runs[-1] == 4
+    assert by_time.center[-1] == pytest.approx(0.25)  # the mean of the four final values
+    # at 30 s: seed 0 its final 0.1 (held), seed 1 its 20 s value 0.2 / 2, seed 2 its 30 s value
+    # 0.3 / 2, seed 3 still its 0 s value 0.0
+    at_30 = int(np.searchsorted(by_time.x, 30, side="right")) - 1
+    assert by_time.center[at_30] == pytest.approx((0.1 + 0.1 + 0.15 + 0.0) / 4)
+    plain = evaluation_curve(runs["sac"], "reward_per_step", "wall_s")
+    assert plain.runs[-1] == 1 and plain.center[-1] == pytest.approx(0.4)  # seed 3 alone
+    # dqn seed 3 is partial (last checkpoint at 5 s): it leaves the mean right after 5 s
+    dqn = evaluation_curve(runs["dqn"], "reward_per_step", "wall_s", hold_finished=True)
+    after = int(np.searchsorted(dqn.x, 5.0, side="right"))
+    assert dqn.x[after] == np.nextafter(5.0, np.inf)
+    assert dqn.runs[after - 1] == 4 and dqn.runs[after] == 3
+    assert dqn.center[after] == pytest.approx(-0.3)
+    # against steps: the union of checkpoints, the partial run gone after its last one
+    by_steps = evaluation_curve(runs["dqn"], "reward_per_step")
+    assert by_steps.x.tolist() == [0, 500, 1000] and by_steps.runs.tolist() == [4, 4, 3]
+    assert by_steps.center.tolist() == pytest.approx([0.0, -0.25, -0.3])
 
 
 def _assert_image(path: Path, colors: list[tuple[int, int, int]], least: int = 100) -> None:
@@ -213,6 +242,15 @@ def test_tables_of_mean_return_are_reproducible(study: Path) -> None:
     assert "| baseline controller (2 episodes) | – | – | 98.0 | 0% |" in text
     again = write_report(study, study.parent / "b", "mean_return", reps=REPS, figures=False)
     assert again.markdown.read_text() == text  # the bootstrap seed is fixed
+    # a run that has started but not reached its first evaluation: listed, not aggregated
+    fresh = run_dir(study, NAV, "dqn", 0)
+    fresh.mkdir(parents=True)
+    config = yaml.safe_load((run_dir(study, NAV, "sac", 0) / "config.yaml").read_text())
+    config["run"]["algo"] = "dqn"
+    (fresh / "config.yaml").write_text(yaml.safe_dump(config))
+    text = write_report(study, study.parent / "c", reps=REPS, figures=False).markdown.read_text()
+    assert "| dqn | 0 (not evaluated yet: seed 0) | – | – | – | – |" in text
+    assert "| dqn | 0 | partial | 0 / 1,000 | – | – | – | 0 | – |" in text
 
 
 def _break(root: Path, what: str) -> str:
