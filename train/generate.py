@@ -85,6 +85,28 @@ SHARED_POLICY = {
 
 Entry = tuple[str, Any, str]  # (key, value, source comment); a list value = nested mapping
 
+_MAIN_JOB = "project (make train in 15 min on 2 cores)"
+TUNED: dict[tuple[str, str], list[Entry]] = {
+    ("LaneKeeping-v0", "sac"): [
+        (
+            "normalize_observations",
+            True,
+            f"{_MAIN_JOB}: velocity ~80 km/h beside curvature ~0.005 1/m; unscaled: 0.47-0.60 "
+            "reward/step after 40,000-90,000 steps",
+        ),
+        ("learning_rate", 0.001, f"{_MAIN_JOB}: 0.82 reward/step after 20,000 steps (3e-4: 0.62)"),
+        ("gamma", 0.98, f"{_MAIN_JOB}: 0.80 reward/step after 20,000 steps (0.99: 60,000)"),
+    ],
+}
+"""(task, algorithm) pairs whose files differ from table 4.1 and the library defaults, with the
+measured reason for each value (docs/algorithms/hyperparameters.md)."""
+TUNED_NET_ARCH: dict[tuple[str, str], tuple[list[int], str]] = {
+    ("LaneKeeping-v0", "sac"): (
+        [64, 64],
+        f"{_MAIN_JOB}: ~170 steps/s here, table 4.1's 2 x 256 70-90",
+    ),
+}
+
 
 def entries(task_id: str, algo: str) -> list[Entry]:
     """The keys of ``train/<task_id>/<algo>.yaml`` in file order, each with its source."""
@@ -145,8 +167,12 @@ def entries(task_id: str, algo: str) -> list[Entry]:
             ("n_target_quantiles", 64, f"{T41}: m'"),
             ("n_action_quantiles", 32, f"{T41}: m~"),
         ]
+    out += TUNED.get((task_id, algo), [])
     width_note = f"{T41}: 2 hidden layers of {task.width} units (f_π, used for every network)"
-    policy_kwargs: list[Entry] = [("net_arch", [task.width, task.width], width_note)]
+    width = [task.width, task.width]
+    if (task_id, algo) in TUNED_NET_ARCH:
+        width, width_note = TUNED_NET_ARCH[task_id, algo]
+    policy_kwargs: list[Entry] = [("net_arch", width, width_note)]
     if algo == "iqn" and not task.pixels:
         # vector observations: the first hidden layer is the state embedding psi that the
         # cosine embedding multiplies (the IQN paper's learned torso), the second the head f

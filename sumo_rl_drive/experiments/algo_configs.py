@@ -145,7 +145,8 @@ class ActionNoise(_Frozen):
         )
 
 
-_META_KEYS = frozenset({"action_type", "policy", "policy_kwargs", "normalize_observations"})
+META_KEYS = frozenset({"action_type", "policy", "policy_kwargs", "normalize_observations"})
+"""Keys of a file that are not constructor arguments of the algorithm as they stand."""
 
 
 class OffPolicyConfig(_Frozen):
@@ -238,7 +239,7 @@ class OffPolicyConfig(_Frozen):
     def algorithm_kwargs(self, env: GymEnv) -> dict[str, Any]:
         """Constructor arguments besides ``policy``, ``env``, ``seed`` and run settings."""
         kwargs = {name: getattr(self, name) for name in type(self).model_fields}
-        for name in _META_KEYS:
+        for name in META_KEYS:
             kwargs.pop(name)
         kwargs["policy_kwargs"] = self.policy_kwargs.to_sb3()
         return kwargs

@@ -26,6 +26,7 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from sumo_rl_drive.algos import SHARED_EXTRACTOR_POLICIES, ImageVectorExtractor
 from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.experiments.algo_configs import META_KEYS
 from sumo_rl_drive.experiments.hyperparams import (
     ALGORITHM_NAMES,
     ALGORITHM_SPECS,
@@ -104,7 +105,11 @@ def _write(root: Path, text: str, task: str = "CruiseControl-v0", algo: str = "d
 def test_generator_reproduces_the_committed_files() -> None:
     expected = _generator().render_all()
     assert len(expected) == 88
-    committed = {p.relative_to(train_dir()): p.read_text() for p in train_dir().glob("*/*.yaml")}
+    committed = {
+        p.relative_to(train_dir()): p.read_text()
+        for p in train_dir().glob("*/*.yaml")
+        if p.parent.name in ENVS  # train/studies/ holds study files
+    }
     assert set(committed) == set(expected)
     stale = sorted(str(rel) for rel, text in expected.items() if committed[rel] != text)
     assert not stale, f"rerun python train/generate.py: {stale}"
@@ -145,7 +150,7 @@ def test_model_defaults_are_the_constructor_defaults(algo: str) -> None:
     spec = ALGORITHM_SPECS[algo]
     params = inspect.signature(spec.cls.__init__).parameters
     for name, field in spec.config.model_fields.items():
-        if name in ("action_type", "policy", "policy_kwargs"):
+        if name in META_KEYS:
             continue
         assert name in params, f"{spec.config.__name__}.{name} is no {spec.cls.__name__} argument"
         if field.is_required():
@@ -274,11 +279,32 @@ def test_iqn_rows() -> None:
 
 @pytest.mark.parametrize("task", TASKS)
 def test_network_width_512_for_navigation_256_otherwise(task: str) -> None:
+    """Table 4.1's widths, except the pairs the generator tunes (with their reason)."""
     width = 512 if task in NAVIGATION else 256
+    tuned = _generator().TUNED_NET_ARCH
     for algo in ALGORITHM_NAMES:
         kwargs = load_hyperparameters(task, algo).policy_kwargs
         layers = getattr(kwargs, "state_net_arch", ()) + kwargs.net_arch
-        assert layers == (width, width), algo
+        expected = tuple(tuned[task, algo][0]) if (task, algo) in tuned else (width, width)
+        assert layers == expected, algo
+
+
+def test_the_main_job_file_is_tuned_for_its_budget() -> None:
+    """SAC on LaneKeeping-v0 (make train) scales its observations, learns faster and is smaller;
+    every other file keeps table 4.1 and the library defaults for these keys."""
+    config = load_hyperparameters("LaneKeeping-v0", "sac")
+    assert config.normalize_observations
+    assert (config.learning_rate, config.gamma, config.policy_kwargs.net_arch) == (
+        1e-3,
+        0.98,
+        (64, 64),
+    )
+    assert set(_generator().TUNED) == {("LaneKeeping-v0", "sac")}
+    for task in TASKS:
+        for algo in ALGORITHM_NAMES:
+            if (task, algo) != ("LaneKeeping-v0", "sac"):
+                other = load_hyperparameters(task, algo)
+                assert not other.normalize_observations and other.gamma == 0.99, (task, algo)
 
 
 def test_iqn_on_vector_tasks_learns_its_state_embedding() -> None:
