@@ -4,7 +4,8 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.setup-stamp
-EXTRAS ?= dev,video
+# dev: tests and linters; video: mp4 recording; plots: reports (rliable); scale: studies on Ray
+EXTRAS ?= dev,video,plots,scale
 
 .PHONY: setup test train lint format bench networks overviews clean
 
@@ -21,8 +22,10 @@ $(STAMP): pyproject.toml constraints.txt
 test: setup
 	$(PY) -m pytest -m "not slow" $(PYTEST_ARGS)
 
+# The main job: SAC on LaneKeeping-v0 (sumo-rl-drive train's defaults); a second `make train`
+# reports the finished run, and one that was stopped continues from its last checkpoint.
 train: setup
-	$(VENV)/bin/sumo-rl-drive train
+	$(VENV)/bin/sumo-rl-drive train --resume
 
 lint: setup
 	$(VENV)/bin/ruff check sumo_rl_drive tests networks/tools
