@@ -217,7 +217,9 @@ def _read_table(
         reader = csv.reader(handle)
         header = next(reader, [])
         if tuple(header) != tuple(fields):
-            raise ReportError(f"{path}: line 1: header {header}; expected {list(fields)}")
+            raise ReportError(
+                f"{path}: line 1: header {','.join(header)}; expected {','.join(fields)}"
+            )
         for row in reader:
             line = reader.line_num
             if not row:
@@ -376,9 +378,9 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
     if not runs:
         hint = ""
         if RunPaths(root).config.exists():
-            hint = " (it is a run folder itself: pass the folder three levels above it)"
+            hint = "; it is a run folder itself: pass the folder three levels above it"
         elif any(_SEED_FOLDER.fullmatch(p.name) for p in root.glob("*/*") if p.is_dir()):
-            hint = " (it looks like a task folder: pass the folder above it)"
+            hint = "; it looks like a task folder: pass the folder above it"
         raise ReportError(f"{root}: holds no run (<task>/<algo>/seed<S>/config.yaml){hint}")
     return RunSet(root, tuple(runs), tuple(notes))
 
