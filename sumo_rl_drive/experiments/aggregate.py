@@ -77,7 +77,7 @@ def _aggregator(statistic: Statistic) -> Callable[[NDArray[np.float64]], float]:
     }
     if statistic not in functions:
         raise ValueError(f"unknown statistic {statistic!r}; known: {', '.join(functions)}")
-    return functions[statistic]  # type: ignore[no-any-return]
+    return functions[statistic]
 
 
 def iqm(values: ArrayLike) -> float:
@@ -125,7 +125,7 @@ def _estimates(
         with warnings.catch_warnings():
             # rliable hands arch a RandomState through the deprecated ``random_state`` keyword
             warnings.filterwarnings("ignore", message="random_state is deprecated")
-            return library.get_interval_estimates(  # type: ignore[no-any-return]
+            return library.get_interval_estimates(
                 scores,
                 func,
                 reps=reps,

@@ -258,8 +258,8 @@ def read_evaluations(path: Path) -> Evaluations:
     """``evaluations.csv`` (absent or empty: no evaluations), ordered by environment steps."""
     t = _read_table(path, EVALUATION_FIELDS, frozenset({"env_steps", "episodes"}))
     order = np.argsort(t["env_steps"], kind="stable")
-    names = ("env_steps", "wall_s", "mean_return", "reward_per_step", "termination_rate")
-    names += ("success_rate", "mean_length")
+    names = ("env_steps", "wall_s", "mean_return", "reward_per_step", "termination_rate",
+             "success_rate", "mean_length")  # fmt: skip
     return Evaluations(**{name: t[name][order] for name in names})
 
 
