@@ -210,6 +210,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         baseline=args.baseline,
         hyperparameter_root=args.hyperparameters,
     )
+    spec.hyperparameters()  # a bad file or override is refused before anything is printed
     console.print(
         f"training {spec.algo} on {spec.task} for {spec.steps:,} steps (seed {spec.seed}, "
         f"{spec.n_envs} env{'s' if spec.n_envs > 1 else ''}); run folder: "
@@ -543,7 +544,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return func(args)
     except (ValueError, RuntimeError, FileNotFoundError) as exc:
-        console.print(f"[red]error:[/red] {exc}")
+        from rich.markup import escape
+
+        # one line, as written: no wrapping, and brackets in the message are not markup
+        console.print(f"[red]error:[/red] {escape(str(exc))}", soft_wrap=True)
         return 2
 
 
