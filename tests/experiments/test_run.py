@@ -83,28 +83,32 @@ def check_run_folder(paths: RunPaths, steps: int, eval_every: int, episodes: int
 
 def test_run_folder_of_sac_on_lane_keeping(tmp_path: Path) -> None:
     assert train(tmp_path, "--steps", "400", "--eval-every", "200", "--eval-episodes", "2",
-                 "--set", "gamma=0.98", *TINY) == 0  # fmt: skip
+                 "--set", "gamma=0.95", *TINY) == 0  # fmt: skip
     paths = RunPaths(tmp_path / "LaneKeeping-v0" / "sac" / "seed0")
     check_run_folder(paths, 400, 200, 2)
     config = yaml.safe_load(paths.config.read_text())
-    assert config["run"]["overrides"]["gamma"] == 0.98
-    assert config["hyperparameters"]["gamma"] == 0.98
+    assert config["run"]["overrides"]["gamma"] == 0.95
+    assert config["hyperparameters"]["gamma"] == 0.95
     assert config["hyperparameters"]["batch_size"] == 16
     assert config["hyperparameters"]["tau"] == 0.005  # from the file
+    assert config["hyperparameters"]["normalize_observations"]  # from the file
     assert config["eval_seeds"] == [1000, 1001]
     result = json.loads(paths.result.read_text())
     # the baseline controller on the same two episodes (Stanley: README figures)
     assert result["baseline"]["episodes"] == 2
     assert result["baseline"]["mean_reward_per_step"] > 0.85
 
-    from stable_baselines3 import SAC
+    from sumo_rl_drive.experiments.evaluation import make_eval_env, run_episodes
+    from sumo_rl_drive.experiments.policy import load_run_policy
 
-    model = SAC.load(paths.model, device="cpu")
-    assert model.num_timesteps == 400 and model.gamma == 0.98
+    policy = load_run_policy(paths.root)
+    assert policy.model.num_timesteps == 400 and policy.model.gamma == 0.95
     # the evaluation recorded at the last checkpoint is the saved model's own
-    from sumo_rl_drive.experiments.evaluation import evaluate_model
-
-    again = evaluate_model(model, "LaneKeeping-v0", seeds=(1000, 1001))
+    env = make_eval_env("LaneKeeping-v0", policy.action_type)
+    try:
+        again = run_episodes(env, policy.act_fn(), (1000, 1001))
+    finally:
+        env.close()
     last = read_csv(paths.evaluations)[-1]
     assert again.mean_reward_per_step == pytest.approx(float(last["reward_per_step"]))
 
