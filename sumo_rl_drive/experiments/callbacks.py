@@ -85,12 +85,16 @@ class RunRecorder(BaseCallback):
         if self._progress:
             from tqdm.auto import tqdm
 
+            import sys
+
             self._bar = tqdm(
                 total=self.total_steps,
                 initial=self.num_timesteps,
                 unit="step",
                 dynamic_ncols=True,
                 smoothing=0.05,
+                # a log file gets a line every 10 s, not ten a second
+                mininterval=0.1 if sys.stderr.isatty() else 10.0,
             )
 
     def _on_step(self) -> bool:
