@@ -83,9 +83,9 @@ class RunRecorder(BaseCallback):
         self._logs = [self._episodes_csv, self._evals_csv, self._eval_eps_csv]
         self._t0 = time.perf_counter()
         if self._progress:
-            from tqdm.auto import tqdm
-
             import sys
+
+            from tqdm.auto import tqdm
 
             self._bar = tqdm(
                 total=self.total_steps,
