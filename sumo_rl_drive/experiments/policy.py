@@ -8,12 +8,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.experiments.evaluation import policy_act
-from sumo_rl_drive.experiments.runfiles import RunPaths
+from sumo_rl_drive.experiments.runfiles import RunPaths, read_settings
 
 
 class RunFolderError(ValueError):
@@ -45,12 +44,7 @@ def run_settings(folder: str | os.PathLike[str]) -> dict[str, Any]:
         raise RunFolderError(f"run folder not found: {paths.root}")
     if not paths.config.is_file():
         raise RunFolderError(f"{paths.root}: not a run folder (no config.yaml)")
-    try:
-        data = yaml.safe_load(paths.config.read_text())
-    except yaml.YAMLError as exc:
-        raise RunFolderError(f"{paths.config}: not valid YAML: {exc}") from None
-    if not isinstance(data, dict) or not isinstance(data.get("run"), dict):
-        raise RunFolderError(f"{paths.config}: not a run configuration (no 'run' section)")
+    data = read_settings(paths.config, RunFolderError)
     run = data["run"]
     for key in ("task", "algo"):
         if key not in run:
@@ -74,7 +68,7 @@ def load_run_policy(
     paths = RunPaths(Path(folder))
     settings = run_settings(folder)
     run = settings["run"]
-    hyper = settings.get("hyperparameters", {})
+    hyper = settings["hyperparameters"]
     steps = paths.checkpoint_steps()
     if step is None and paths.model.is_file():
         model_path, norm_path = paths.model, paths.normalizer

@@ -42,7 +42,13 @@ from sumo_rl_drive.experiments.hyperparams import (
     resolve_hyperparameters,
 )
 from sumo_rl_drive.experiments.provenance import versions
-from sumo_rl_drive.experiments.runfiles import RunPaths, read_csv, run_dir, split_rows_after
+from sumo_rl_drive.experiments.runfiles import (
+    RunPaths,
+    read_csv,
+    read_settings,
+    run_dir,
+    split_rows_after,
+)
 from sumo_rl_drive.experiments.runfiles import write_json as _write_json
 
 DEFAULT_TASK = "LaneKeeping-v0"
@@ -209,16 +215,9 @@ def _check_device(device: str) -> None:
             raise RunError("--device cuda: torch sees no CUDA device on this machine")
 
 
-def _stored_settings(paths: RunPaths) -> dict[str, Any]:
-    data = yaml.safe_load(paths.config.read_text())
-    if not isinstance(data, dict) or "run" not in data:
-        raise RunError(f"{paths.config}: not a run configuration")
-    return data
-
-
 def _check_same_run(paths: RunPaths, spec: RunSpec, config: OffPolicyConfig) -> None:
     """A resumed run must have the settings it started with (``steps`` may grow)."""
-    stored = _stored_settings(paths)
+    stored = read_settings(paths.config, RunError)
     now = _settings(spec, config)
     changed = []
     for section in ("run", "hyperparameters"):

@@ -155,6 +155,22 @@ class RunPaths:
         return sorted(steps)
 
 
+def read_settings(path: Path, error: type[Exception]) -> dict[str, Any]:
+    """The mapping of a run's ``config.yaml``, checked to have its ``run`` and
+    ``hyperparameters`` sections; anything else raises ``error`` naming the file."""
+    import yaml
+
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise error(f"{path}: not YAML ({str(exc).splitlines()[0]})") from None
+    if not isinstance(data, dict) or not isinstance(data.get("run"), dict):
+        raise error(f"{path}: not a run configuration (no 'run' section)")
+    if not isinstance(data.get("hyperparameters"), dict):
+        raise error(f"{path}: not a run configuration (no 'hyperparameters' section)")
+    return data
+
+
 def run_dir(out: str | os.PathLike[str], task: str, algo: str, seed: int) -> Path:
     """The folder of one run: ``<out>/<task>/<algo>/seed<seed>``."""
     return Path(out) / task / algo / f"seed{seed}"
@@ -262,6 +278,7 @@ __all__ = [
     "RunPaths",
     "atomic_write_text",
     "read_csv",
+    "read_settings",
     "run_dir",
     "split_rows_after",
     "write_json",

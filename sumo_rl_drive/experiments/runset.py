@@ -22,10 +22,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 from numpy.typing import NDArray
 
-from sumo_rl_drive.experiments.runfiles import EPISODE_FIELDS, EVALUATION_FIELDS, RunPaths
+from sumo_rl_drive.experiments.runfiles import (
+    EPISODE_FIELDS,
+    EVALUATION_FIELDS,
+    RunPaths,
+    read_settings,
+)
 
 
 class ReportError(ValueError):
@@ -265,14 +269,7 @@ def read_evaluations(path: Path) -> Evaluations:
 
 def read_config(path: Path) -> RunConfig:
     """``config.yaml`` of a run; anything else is a :class:`ReportError`."""
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ReportError(f"{path}: not YAML ({str(exc).splitlines()[0]})") from None
-    if not isinstance(data, dict) or not isinstance(data.get("run"), dict):
-        raise ReportError(f"{path}: not a run configuration (no 'run' section)")
-    if not isinstance(data.get("hyperparameters"), dict):
-        raise ReportError(f"{path}: not a run configuration (no 'hyperparameters' section)")
+    data = read_settings(path, ReportError)
     run: dict[str, Any] = data["run"]
     for key, kind in _RUN_KEYS.items():
         value = run.get(key)
