@@ -390,7 +390,7 @@ def _train(
             buffer = paths.checkpoint_buffer(state.env_steps)
             if buffer.exists():
                 model.replay_buffer = load_buffer(buffer)
-            model._last_obs = None  # type: ignore[assignment]  # the env starts afresh
+            model._last_obs = None  # the env starts afresh
             model.set_random_seed(spec.seed + state.env_steps)
         recorder = RunRecorder(
             paths,

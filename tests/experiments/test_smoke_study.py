@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import re
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -72,6 +73,9 @@ def test_smoke_study_train_report_record(tmp_path: Path) -> None:
 def _frames(path: Path) -> np.ndarray:
     import imageio.v2 as imageio
 
-    with imageio.get_reader(str(path)) as reader:
+    reader: Any = imageio.get_reader(str(path))
+    try:
         # not list(reader): its length is reported as infinite
         return np.stack([frame for frame in reader])
+    finally:
+        reader.close()
