@@ -2,15 +2,25 @@
 
 libsumo runs one simulation per process, so a second session in a process runs here. The
 proxy forwards method calls by dotted path (``proxy.traffic.count()`` calls
-``engine.traffic.count()`` in the worker) over a pipe; exceptions raised in the worker are
-re-raised in the caller with their type when it can be pickled, otherwise as WorkerError.
+``engine.traffic.count()`` in the worker) over a socket pair; exceptions raised in the worker
+are re-raised in the caller with their type when it can be pickled, otherwise as WorkerError.
+
+The worker is its own interpreter (``python -m sumo_rl_drive.sim.worker_main FD``), not a
+multiprocessing child: multiprocessing's spawn and forkserver start a child by importing the
+parent's main module again, so a user script without an ``if __name__ == "__main__":`` guard
+would run again in every worker. This way a plain script, a notebook and a ``python -c``
+one-liner can each make several envs.
 """
 
 from __future__ import annotations
 
-import multiprocessing as mp
+import os
+import socket
+import subprocess
+import sys
 import traceback
 from multiprocessing.connection import Connection
+from pathlib import Path
 from typing import Any
 
 from sumo_rl_drive.sim.errors import WorkerError
@@ -18,7 +28,8 @@ from sumo_rl_drive.sim.errors import WorkerError
 _CLOSE = "__close__"
 
 
-def _serve(conn: Connection) -> None:
+def serve(conn: Connection) -> None:
+    """Answer requests on ``conn`` with a SumoEngine of this process until told to close."""
     from sumo_rl_drive.sim.engine import SumoEngine
 
     engine = SumoEngine()
@@ -70,11 +81,24 @@ class EngineWorker:
     """Starts a worker process holding a SumoEngine; ``proxy`` mimics that engine."""
 
     def __init__(self, timeout: float = 120.0) -> None:
-        ctx = mp.get_context("spawn")
-        self._conn, child = ctx.Pipe()
-        self._process = ctx.Process(target=_serve, args=(child,), daemon=True)
-        self._process.start()
-        child.close()
+        ours, theirs = socket.socketpair()
+        self._conn = Connection(ours.detach())
+        fd = theirs.detach()
+        env = dict(os.environ)
+        # the worker imports this very package, wherever it was imported from here
+        package_root = str(Path(__file__).resolve().parents[2])
+        env["PYTHONPATH"] = os.pathsep.join(
+            p for p in (package_root, env.get("PYTHONPATH", "")) if p
+        )
+        try:
+            self._process = subprocess.Popen(
+                [sys.executable, "-m", "sumo_rl_drive.sim.worker_main", str(fd)],
+                pass_fds=(fd,),
+                stdin=subprocess.DEVNULL,
+                env=env,
+            )
+        finally:
+            os.close(fd)
         self.timeout = timeout
         self.closed = False
 
@@ -83,7 +107,13 @@ class EngineWorker:
         return self._process.pid
 
     def alive(self) -> bool:
-        return self._process.is_alive()
+        return self._process.poll() is None
+
+    def _exit_code(self, wait: float) -> int | None:
+        try:
+            return self._process.wait(timeout=wait)
+        except subprocess.TimeoutExpired:
+            return None
 
     def request(self, path: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> Any:
         if self.closed:
@@ -95,8 +125,7 @@ class EngineWorker:
                 raise WorkerError(f"simulation worker did not answer {path!r} in {self.timeout} s")
             status, payload = self._conn.recv()
         except (EOFError, BrokenPipeError, ConnectionResetError) as exc:
-            self._process.join(timeout=2.0)
-            code = self._process.exitcode
+            code = self._exit_code(2.0)
             self.closed = True
             raise WorkerError(f"simulation worker died during {path!r} (exit code {code})") from exc
         if status == "ok":
@@ -121,13 +150,13 @@ class EngineWorker:
         except (EOFError, BrokenPipeError, OSError):
             pass
         self.closed = True
-        self._process.join(timeout=10.0)
-        if self._process.is_alive():
+        if self._exit_code(10.0) is None:
             self.kill()
         self._conn.close()
 
     def kill(self) -> None:
         self.closed = True
-        if self._process.is_alive():
+        if self.alive():
             self._process.kill()
-            self._process.join(timeout=5.0)
+            self._exit_code(5.0)
+
