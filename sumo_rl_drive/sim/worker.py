@@ -159,4 +159,3 @@ class EngineWorker:
         if self.alive():
             self._process.kill()
             self._exit_code(5.0)
-

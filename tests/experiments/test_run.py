@@ -182,9 +182,7 @@ def test_trimmed_replay_buffer_round_trip(tmp_path: Path) -> None:
     assert loaded.pos == 20 and loaded.buffer_size == 50 and not loaded.full
     for key in ("image", "vector"):
         np.testing.assert_array_equal(loaded.observations[key], buffer.observations[key])
-        np.testing.assert_array_equal(
-            loaded.next_observations[key], buffer.next_observations[key]
-        )
+        np.testing.assert_array_equal(loaded.next_observations[key], buffer.next_observations[key])
     np.testing.assert_array_equal(loaded.rewards, buffer.rewards)
     np.testing.assert_array_equal(loaded.actions, buffer.actions)
 
