@@ -216,14 +216,15 @@ def _check_device(device: str) -> None:
 
 
 def _check_same_run(paths: RunPaths, spec: RunSpec, config: OffPolicyConfig) -> None:
-    """A resumed run must have the settings it started with (``steps`` may grow)."""
+    """A resumed run must have the settings it started with (``steps`` may grow; the device,
+    the torch threads and whether the baseline is evaluated at the end may change)."""
     stored = read_settings(paths.config, RunError)
     now = _settings(spec, config)
     changed = []
     for section in ("run", "hyperparameters"):
         before, after = stored.get(section, {}), now[section]
         for key in sorted(set(before) | set(after)):
-            if key in ("steps", "device", "torch_threads") and section == "run":
+            if key in ("steps", "device", "torch_threads", "baseline") and section == "run":
                 continue
             if before.get(key) != after.get(key):
                 changed.append(f"{section}.{key}: {before.get(key)!r} -> {after.get(key)!r}")
