@@ -7,7 +7,7 @@ import json
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, get_args
 
 from rich.console import Console
 from rich.table import Table
@@ -209,6 +209,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         torch_threads=args.threads,
         baseline=args.baseline,
         hyperparameter_root=args.hyperparameters,
+        keep_checkpoints=args.keep_checkpoints,
     )
     spec.hyperparameters()  # a bad file or override is refused before anything is printed
     console.print(
@@ -473,7 +474,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="override a hyperparameter of the file (value in YAML; a.b=... for nested keys)",
     )  # fmt: skip
     tr.add_argument("--out", default="runs", help="folder of the run folders")
-    tr.add_argument("--device", default="auto", choices=["auto", "cpu", "cuda"])
+    tr.add_argument("--device", default="auto", choices=get_args(run_defaults.Device))
     tr.add_argument(
         "--eval-every", type=int, default=run_defaults.DEFAULT_EVAL_EVERY,
         help="environment steps between checkpoints (each evaluated at once)",
@@ -487,6 +488,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="continue the run from its last checkpoint; a finished run is reported",
     )  # fmt: skip
     tr.add_argument("--threads", type=int, help="torch threads (default: torch's own)")
+    tr.add_argument(
+        "--keep-checkpoints", choices=get_args(run_defaults.KeepCheckpoints), default="all",
+        help="keep every checkpoint model, or the latest only (all are evaluated)",
+    )  # fmt: skip
     tr.add_argument(
         "--hyperparameters", metavar="DIR", help="folder of hyperparameter files (default train/)"
     )

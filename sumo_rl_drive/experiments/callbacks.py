@@ -43,6 +43,7 @@ class RunRecorder(BaseCallback):
         evaluate: evaluates a model.
         resume: the committed checkpoint the run continues from (none: a fresh run).
         progress: show a progress bar.
+        keep_all: keep every checkpoint model (else only the latest).
     """
 
     def __init__(
@@ -53,6 +54,7 @@ class RunRecorder(BaseCallback):
         evaluate: Evaluator,
         resume: CheckpointState | None = None,
         progress: bool = True,
+        keep_all: bool = True,
     ) -> None:
         super().__init__()
         self.paths = paths
@@ -61,6 +63,7 @@ class RunRecorder(BaseCallback):
         self._evaluate = evaluate
         self._resume = resume
         self._progress = progress
+        self._keep_all = keep_all
         self._wall_offset = resume.wall_s if resume else 0.0
         self._episodes = resume.episodes if resume else 0
         self._starts = (resume.starts if resume else 0) + 1
@@ -151,7 +154,7 @@ class RunRecorder(BaseCallback):
         eval_s = time.perf_counter() - started
         self._record_evaluation(step, wall, result, eval_s)
         state = CheckpointState(step, wall, self._episodes, self._starts)
-        save_checkpoint(self.model, self.paths, state)
+        save_checkpoint(self.model, self.paths, state, keep_all=self._keep_all)
         self._eval_time += time.perf_counter() - started
         self.last_checkpoint = step
         self._next_checkpoint = (step // self.eval_every + 1) * self.eval_every

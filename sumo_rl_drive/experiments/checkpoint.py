@@ -91,8 +91,11 @@ class CheckpointState:
         return cls(**{name: data[name] for name in cls.__dataclass_fields__})
 
 
-def save_checkpoint(model: Any, paths: RunPaths, state: CheckpointState) -> None:
-    """Save the model and its replay buffer at ``state.env_steps`` and commit them."""
+def save_checkpoint(
+    model: Any, paths: RunPaths, state: CheckpointState, keep_all: bool = True
+) -> None:
+    """Save the model and its replay buffer at ``state.env_steps`` and commit them; without
+    ``keep_all``, the models of earlier checkpoints are removed once this one is committed."""
     paths.checkpoints.mkdir(parents=True, exist_ok=True)
     step = state.env_steps
     target = paths.checkpoint_model(step)
@@ -108,6 +111,11 @@ def save_checkpoint(model: Any, paths: RunPaths, state: CheckpointState) -> None
     for old in paths.checkpoints.glob("replay_buffer_*.pkl"):
         if old != paths.checkpoint_buffer(step):
             old.unlink()
+    if not keep_all:
+        for earlier in paths.checkpoint_steps():
+            if earlier != step:
+                paths.checkpoint_model(earlier).unlink()
+                paths.checkpoint_normalizer(earlier).unlink(missing_ok=True)
 
 
 __all__ = ["CheckpointState", "load_buffer", "save_buffer", "save_checkpoint"]

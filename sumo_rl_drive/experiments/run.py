@@ -63,6 +63,8 @@ DEFAULT_EVAL_EPISODES = 5
 """Evaluation episodes per checkpoint when none are given (seeds 1000, 1001, ...)."""
 
 Device = Literal["auto", "cpu", "cuda"]
+KeepCheckpoints = Literal["all", "last"]
+"""Which checkpoint models a run keeps: every one, or the latest only."""
 
 
 class RunError(RuntimeError):
@@ -97,6 +99,13 @@ class RunSpec(BaseModel):
     baseline: bool = Field(
         default=True,
         description="also evaluate the task's baseline controller on the same seeds at the end",
+    )
+    keep_checkpoints: KeepCheckpoints = Field(
+        default="all",
+        description=(
+            "checkpoint models kept in checkpoints/: every one, or the latest only (each is "
+            "evaluated when it is taken either way)"
+        ),
     )
     hyperparameter_root: str | None = Field(
         default=None, description="folder of the hyperparameter files (none: train/)"
@@ -215,16 +224,19 @@ def _check_device(device: str) -> None:
             raise RunError("--device cuda: torch sees no CUDA device on this machine")
 
 
+_MAY_CHANGE = frozenset({"steps", "device", "torch_threads", "baseline", "keep_checkpoints"})
+
+
 def _check_same_run(paths: RunPaths, spec: RunSpec, config: OffPolicyConfig) -> None:
     """A resumed run must have the settings it started with (``steps`` may grow; the device,
-    the torch threads and whether the baseline is evaluated at the end may change)."""
+    the torch threads, the baseline at the end and which checkpoints are kept may change)."""
     stored = read_settings(paths.config, RunError)
     now = _settings(spec, config)
     changed = []
     for section in ("run", "hyperparameters"):
         before, after = stored.get(section, {}), now[section]
         for key in sorted(set(before) | set(after)):
-            if key in ("steps", "device", "torch_threads", "baseline") and section == "run":
+            if key in _MAY_CHANGE and section == "run":
                 continue
             if before.get(key) != after.get(key):
                 changed.append(f"{section}.{key}: {before.get(key)!r} -> {after.get(key)!r}")
@@ -400,6 +412,7 @@ def _train(
             evaluate=lambda m: evaluate_model(m, spec.task, seeds, env=eval_env),
             resume=state,
             progress=progress,
+            keep_all=spec.keep_checkpoints == "all",
         )
         # SB3 resets the training env before the recorder's first evaluation, so the training
         # env holds this process's libsumo and the evaluation env runs in a worker process.
@@ -427,6 +440,7 @@ __all__ = [
     "DEFAULT_EVAL_EVERY",
     "DEFAULT_STEPS",
     "DEFAULT_TASK",
+    "KeepCheckpoints",
     "RunError",
     "RunResult",
     "RunSpec",

@@ -50,6 +50,7 @@ from sumo_rl_drive.experiments.run import (
     DEFAULT_EVAL_EPISODES,
     DEFAULT_EVAL_EVERY,
     Device,
+    KeepCheckpoints,
     RunSpec,
 )
 from sumo_rl_drive.experiments.runfiles import RunPaths, run_dir
@@ -125,6 +126,10 @@ class StudySpec(BaseModel):
     baseline: bool = Field(
         default=True,
         description="evaluate the task's baseline controller at the end of every run",
+    )
+    keep_checkpoints: KeepCheckpoints = Field(
+        default="all",
+        description="checkpoint models each run keeps: every one, or the latest only",
     )
 
     @field_validator("tasks")
@@ -223,6 +228,7 @@ class StudySpec(BaseModel):
                 device=self.device,
                 torch_threads=self.resources.cpus,
                 baseline=self.baseline,
+                keep_checkpoints=self.keep_checkpoints,
             )
             for task in self.tasks
             for algo in self.algos
@@ -344,6 +350,8 @@ def train_args(run: RunSpec, out: str | os.PathLike[str]) -> list[str]:
         args += ["--threads", str(run.torch_threads)]
     if not run.baseline:
         args.append("--no-baseline")
+    if run.keep_checkpoints != "all":
+        args += ["--keep-checkpoints", run.keep_checkpoints]
     return [*args, "--resume", "--no-progress"]
 
 

@@ -336,3 +336,22 @@ def test_normalized_observations_are_saved_and_used(tmp_path: Path) -> None:
         load_run_policy(paths.root, 300)
     with pytest.raises(RunFolderError, match="not a run folder"):
         load_run_policy(tmp_path)
+
+
+def test_keep_only_the_last_checkpoint(tmp_path: Path) -> None:
+    from sumo_rl_drive.experiments.study import train_args
+
+    args = ["--task", "CruiseControl-v0", "--algo", "dqn", "--steps", "400", "--eval-every",
+            "200", "--eval-episodes", "1", "--no-baseline", "--keep-checkpoints", "last",
+            "--set", "normalize_observations=true", *TINY]  # fmt: skip
+    assert train(tmp_path, *args) == 0
+    paths = RunPaths(tmp_path / "CruiseControl-v0" / "dqn" / "seed0")
+    assert paths.checkpoint_steps() == [400]
+    assert sorted(p.name for p in paths.checkpoints.iterdir()) == [
+        "model_400.zip", "replay_buffer_400.pkl", "state.json", "vecnormalize_400.pkl",
+    ]  # fmt: skip
+    # every checkpoint was still evaluated when it was taken
+    assert [int(r["env_steps"]) for r in read_csv(paths.evaluations)] == [0, 200, 400]
+    spec = RunSpec(task="CruiseControl-v0", algo="dqn", keep_checkpoints="last")
+    assert train_args(spec, tmp_path)[-4:] == ["--keep-checkpoints", "last", "--resume",
+                                              "--no-progress"]  # fmt: skip
