@@ -15,7 +15,8 @@ from typing import Any, TypeVar
 
 import numpy as np
 
-from sumo_rl_drive.sim import BUNDLED_MAPS, SumoSession, TrafficConfig
+from sumo_rl_drive.errors import ConfigError
+from sumo_rl_drive.sim import BUNDLED_MAPS, SumoSession, SumoSessionError, TrafficConfig
 
 
 @dataclass(frozen=True)
@@ -60,7 +61,7 @@ def bench_sim(
     rows = []
     for name in networks:
         with SumoSession(name, seed=0) as s:
-            e = s.engine
+            e = s.local_engine
             e.configure_traffic(TrafficConfig(density=0.0))
             seeds = iter(range(10**6))
 
@@ -103,7 +104,7 @@ def bench_reset_options(
     from sumo_rl_drive.sim.session import inprocess_slot_taken
 
     if inprocess_slot_taken():
-        raise RuntimeError("bench_reset_options needs this process's libsumo: close sessions")
+        raise SumoSessionError("bench_reset_options needs this process's libsumo: close sessions")
     rows: list[ResetOptionRow] = []
     for name in networks:
         rows += _reset_options_on(name, repeats, vehicles)
@@ -118,11 +119,11 @@ def _reset_options_on(name: str, repeats: int, vehicles: int) -> list[ResetOptio
 
     rows = []
     with SumoSession(name, seed=0) as s:
-        api = s.engine.api
-        config = s.engine.config
+        api = s.local_engine.api
+        config = s.local_engine.config
         assert config is not None
         args = sumo_args(config, 1)
-        edges = s.engine.topology.largest_component()
+        edges = s.local_engine.topology.largest_component()
         rng = np.random.default_rng(0)
         counter = iter(range(10**9))
 
@@ -206,7 +207,7 @@ def _libsumo_floor(network: str, steps: int, lane: str, traffic: TrafficConfig) 
     import math
 
     with SumoSession(network, seed=0) as s:
-        e = s.engine
+        e = s.local_engine
         e.configure_traffic(traffic)
         s.reset(0)
         e.add_ego("floor", lane, 10.0)
@@ -376,7 +377,7 @@ def bench_against_peer(
     """Time every task (and highway-env's ``highway-fast-v0`` when ``peer`` and installed)
     ``rounds`` times, interleaved; round ``r`` uses seed ``r``."""
     if rounds < 1:
-        raise ValueError(f"rounds must be >= 1, got {rounds}")
+        raise ConfigError(f"rounds must be >= 1, got {rounds}")
     per_task: dict[str, list[EnvBenchRow]] = {t: [] for t in tasks}
     peers: list[PeerBenchRow] = []
     for r in range(rounds):

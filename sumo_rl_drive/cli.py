@@ -12,6 +12,8 @@ from typing import Any, get_args
 from rich.console import Console
 from rich.table import Table
 
+from sumo_rl_drive.errors import ConfigError, SumoRlDriveError
+
 console = Console(width=None if sys.stdout.isatty() else 140)
 
 
@@ -165,7 +167,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
     for name in args.maps:
         with SumoSession(name, seed=args.seed) as s:
-            e = s.engine
+            e = s.local_engine
             e.configure_traffic(TrafficConfig(density=args.density))
             s.reset(args.seed)
             for _ in tqdm(range(args.steps), desc=f"traffic on {name}", unit="step"):
@@ -253,7 +255,7 @@ def _cmd_study(args: argparse.Namespace) -> int:
     spec = load_study(args.spec)
     runs = spec.runs()
     if args.workers is not None and args.workers < 1:
-        raise ValueError(f"--workers must be at least 1, got {args.workers}")
+        raise ConfigError(f"--workers must be at least 1, got {args.workers}")
     if args.dry_run:
         for run in runs:
             mark = "# finished, skipped: " if is_finished(run, args.out) else ""
@@ -361,14 +363,14 @@ def _validated(model: Any, what: str, **values: Any) -> Any:
             f"{'.'.join(str(k) for k in err['loc'])}: {err['msg'].removeprefix('Value error, ')}"
             for err in exc.errors()
         )
-        raise ValueError(f"{what}: {problems}") from None
+        raise ConfigError(f"{what}: {problems}") from None
 
 
 def _cmd_record(args: argparse.Namespace) -> int:
     from sumo_rl_drive.experiments import record
 
     if args.step is not None and not args.run:
-        raise ValueError("record: --step needs --run (a checkpoint of a run)")
+        raise ConfigError("record: --step needs --run (a checkpoint of a run)")
     if args.run:
         driver = record.run_driver(args.run, args.step)
         name = "model" if args.step is None else f"model_{args.step}"
@@ -548,12 +550,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     func: Callable[[argparse.Namespace], int] = args.func
     try:
         return func(args)
-    except (ValueError, RuntimeError, FileNotFoundError) as exc:
+    except SumoRlDriveError as exc:  # bad input or a failed run: one line; a bug: its traceback
         from rich.markup import escape
 
         # one line, as written: no wrapping, and brackets in the message are not markup
-        console.print(f"[red]error:[/red] {escape(str(exc))}", soft_wrap=True)
+        console.print(f"[red]error:[/red] {escape(one_line(exc))}", soft_wrap=True)
         return 2
+
+
+def one_line(exc: BaseException) -> str:
+    """The message of ``exc`` on one line: a multi-line message (a scenario file's list of
+    problems) joined with "; " (after a line ending in ":" with a space)."""
+    text = ""
+    for line in (part.strip() for part in str(exc).splitlines()):
+        if line:
+            text += ("" if not text else " " if text.endswith(":") else "; ") + line
+    return text
 
 
 if __name__ == "__main__":

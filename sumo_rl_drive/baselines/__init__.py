@@ -18,6 +18,7 @@ from sumo_rl_drive.baselines.tasks import (
     NavigationBaseline,
     ObstacleAvoidanceBaseline,
 )
+from sumo_rl_drive.errors import ConfigError
 
 
 class Baseline(Protocol):
@@ -47,7 +48,7 @@ def make_baseline(task: str) -> Baseline:
     """The reference controller of ``task`` (e.g. "LaneKeeping-v0")."""
     name = task.split("/")[-1]
     if name not in BASELINES:
-        raise ValueError(f"no baseline controller for {task!r}; known: {sorted(BASELINES)}")
+        raise ConfigError(f"no baseline controller for {task!r}; known: {sorted(BASELINES)}")
     baseline: Baseline = BASELINES[name]()
     return baseline
 

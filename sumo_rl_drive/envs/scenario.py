@@ -10,9 +10,10 @@ from pydantic import ValidationError
 
 from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.errors import SumoRlDriveError
 
 
-class ScenarioError(ValueError):
+class ScenarioError(SumoRlDriveError, ValueError):
     """A scenario file that is missing, not YAML, or not a valid task."""
 
 

@@ -7,13 +7,14 @@ import itertools
 import math
 
 from sumo_rl_drive.envs.config import SpawnConfig
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.road.base import RoadMap
 
 MAX_ROAD = 20_000.0  # longest road walked to find a lap [m]
 STRAIGHT_TOLERANCE = math.radians(3.0)  # a road counts as straight within this heading [rad]
 
 
-class SpawnError(ValueError):
+class SpawnError(SumoRlDriveError, ValueError):
     """The network cannot serve the task's spawn needs (the message says why and where)."""
 
 

@@ -26,6 +26,8 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from sumo_rl_drive.errors import SumoRlDriveError
+
 Statistic = Literal["iqm", "mean", "median"]
 """How runs are aggregated at one point: interquartile mean, mean or median."""
 
@@ -38,7 +40,7 @@ DEFAULT_REPS = 2000
 """Bootstrap resamples per estimate."""
 
 
-class PlotsExtraMissingError(RuntimeError):
+class PlotsExtraMissingError(SumoRlDriveError, RuntimeError):
     """rliable (the ``plots`` extra) cannot be imported."""
 
 

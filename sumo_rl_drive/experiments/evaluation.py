@@ -18,6 +18,7 @@ import gymnasium as gym
 import numpy as np
 
 from sumo_rl_drive.envs import NAMESPACE
+from sumo_rl_drive.errors import ConfigError
 
 EVAL_SEED_START = 1000
 """First environment seed of the evaluation episodes (training seeds are small integers, so
@@ -27,7 +28,7 @@ evaluation episodes are never training episodes of the same seed)."""
 def eval_seeds(n: int) -> tuple[int, ...]:
     """The fixed environment seeds s_1..s_n of ``n`` evaluation episodes: 1000, 1001, ..."""
     if n < 1:
-        raise ValueError(f"the number of evaluation episodes must be at least 1, got {n}")
+        raise ConfigError(f"the number of evaluation episodes must be at least 1, got {n}")
     return tuple(range(EVAL_SEED_START, EVAL_SEED_START + n))
 
 

@@ -34,6 +34,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs import ENVS, NAMESPACE
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.algo_configs import (
     FEATURES_EXTRACTORS,
     ActionNoise,
@@ -59,7 +60,7 @@ TRAIN_DIR_ENV = "SUMO_RL_DRIVE_TRAIN_DIR"
 """Environment variable that replaces the default folder of the hyperparameter files."""
 
 
-class HyperparameterError(ValueError):
+class HyperparameterError(SumoRlDriveError, ValueError):
     """An unknown task or algorithm, a missing or unreadable file, or an invalid value."""
 
 

@@ -11,11 +11,12 @@ from typing import Any
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from sumo_rl_drive.algos import ALGORITHMS
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.evaluation import policy_act
 from sumo_rl_drive.experiments.runfiles import RunPaths, read_settings
 
 
-class RunFolderError(ValueError):
+class RunFolderError(SumoRlDriveError, ValueError):
     """A folder that is not a run folder, or lacks the checkpoint asked for."""
 
 

@@ -26,6 +26,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.local_runner import (
     Counts,
     EventSink,
@@ -38,7 +39,7 @@ from sumo_rl_drive.experiments.local_runner import (
     process_env,
     skipped,
 )
-from sumo_rl_drive.experiments.run import RunSpec
+from sumo_rl_drive.experiments.run import RunError, RunSpec
 from sumo_rl_drive.experiments.runfiles import RunPaths, run_dir
 from sumo_rl_drive.experiments.study import (
     StudyError,
@@ -53,12 +54,16 @@ from sumo_rl_drive.experiments.study import (
 SCALE_HINT = "pip install 'sumo-rl-drive[scale]'"
 
 
+class RayExtraMissingError(SumoRlDriveError, RuntimeError):
+    """Ray Tune (the ``scale`` extra) cannot be imported."""
+
+
 def _import_ray() -> tuple[Any, Any]:
     try:
         import ray
         from ray import tune
     except ImportError as exc:
-        raise RuntimeError(
+        raise RayExtraMissingError(
             f"--ray needs Ray Tune, which is not installed ({exc}); it comes with the 'scale' "
             f"extra: {SCALE_HINT}"
         ) from None
@@ -69,7 +74,7 @@ def trial(config: dict[str, Any]) -> None:
     """The function of one trial: the run's ``train`` process, then its summary reported.
 
     Raises:
-        RuntimeError: the process failed (Ray retries the trial up to ``max_failures``).
+        RunError: the process failed (Ray retries the trial up to ``max_failures``).
     """
     from ray import tune
 
@@ -91,7 +96,7 @@ def trial(config: dict[str, Any]) -> None:
             check=False,
         ).returncode
     if returncode != 0:
-        raise RuntimeError(f"{run['label']} exited with {returncode} (log {log}): {last_line(log)}")
+        raise RunError(f"{run['label']} exited with {returncode} (log {log}): {last_line(log)}")
     result = json.loads(Path(run["result"]).read_text())
     final = result["final"]
     tune.report(
@@ -139,7 +144,7 @@ def run_ray(
         on_event: receives a line per trial event and the counts.
 
     Raises:
-        RuntimeError: Ray is not installed (the ``scale`` extra).
+        RayExtraMissingError: Ray is not installed (the ``scale`` extra).
         StudyError: a run needs more CPUs than the local Ray has.
     """
     ray, tune = _import_ray()

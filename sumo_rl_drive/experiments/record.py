@@ -19,6 +19,7 @@ import cv2
 import gymnasium as gym
 import numpy as np
 
+from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.experiments.evaluation import env_id
 
 FPS = 10
@@ -57,12 +58,12 @@ class Driver:
 
 
 def check_task(task: str) -> str:
-    """The task name without namespace; raises ``ValueError`` for a task that is not registered."""
+    """The task name without namespace; raises ``ConfigError`` for a task that is not registered."""
     from sumo_rl_drive.envs import ENVS
 
     name = task.split("/")[-1]
     if name not in ENVS:
-        raise ValueError(f"unknown task {task!r}; known tasks: {', '.join(ENVS)}")
+        raise ConfigError(f"unknown task {task!r}; known tasks: {', '.join(ENVS)}")
     return name
 
 
@@ -238,7 +239,7 @@ def video(
     driver = _as_driver(source)
     path = Path(path)
     if steps is not None and steps < 1:
-        raise ValueError(f"steps must be at least 1, got {steps}")
+        raise ConfigError(f"steps must be at least 1, got {steps}")
     env = driver.make_env(render_mode="rgb_array")
     try:
         obs, info = env.reset(seed=seed)

@@ -24,6 +24,7 @@ from pydantic import BaseModel, ConfigDict, Field, NonNegativeInt, PositiveInt, 
 
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.checkpoint import CheckpointState, load_buffer
 from sumo_rl_drive.experiments.evaluation import (
     EvalResult,
@@ -67,7 +68,7 @@ KeepCheckpoints = Literal["all", "last"]
 """Which checkpoint models a run keeps: every one, or the latest only."""
 
 
-class RunError(RuntimeError):
+class RunError(SumoRlDriveError, RuntimeError):
     """A run that cannot start or resume as asked (the folder and the reason)."""
 
 

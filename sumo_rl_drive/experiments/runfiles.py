@@ -35,6 +35,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from sumo_rl_drive.errors import SumoRlDriveError
+
+
+class RunFileError(SumoRlDriveError, ValueError):
+    """A file of a run folder that is not as the run writes it (the file and what is wrong)."""
+
+
 EPISODE_FIELDS: tuple[str, ...] = (
     "episode",
     "env_steps",
@@ -213,7 +220,7 @@ class CsvLog:
             with open(path, newline="") as handle:
                 header = next(csv.reader(handle), [])
             if tuple(header) != self.fields:
-                raise ValueError(
+                raise RunFileError(
                     f"{path}: unexpected header {header}; expected {list(self.fields)}"
                 )
         self._handle = open(path, "a", newline="")  # noqa: SIM115 - kept open for the run

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.runfiles import (
     EPISODE_FIELDS,
     EVALUATION_FIELDS,
@@ -32,7 +33,7 @@ from sumo_rl_drive.experiments.runfiles import (
 )
 
 
-class ReportError(ValueError):
+class ReportError(SumoRlDriveError, ValueError):
     """Run folders that cannot be reported: the folder or file, and what is wrong (one line)."""
 
 

@@ -41,6 +41,7 @@ from pydantic import (
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.hyperparams import (
     HyperparameterError,
     _merge,
@@ -62,7 +63,7 @@ STUDY_FOLDER = ".studies"
 """Folder under ``--out`` for a study's own files (the Ray runner's storage)."""
 
 
-class StudyError(ValueError):
+class StudyError(SumoRlDriveError, ValueError):
     """A study file that is missing, not YAML, or invalid (names the file, key and reason)."""
 
 

@@ -6,11 +6,12 @@ import re
 import subprocess
 from pathlib import Path
 
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.sim.netfile import BUNDLED_MAPS, networks_dir
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env, sumo_binary
 
 
-class MapBuildError(RuntimeError):
+class MapBuildError(SumoRlDriveError, RuntimeError):
     """netconvert failed on a map's sources."""
 
 

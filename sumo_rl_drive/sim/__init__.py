@@ -10,6 +10,7 @@ from sumo_rl_drive.sim.engine import StepReport, SumoEngine
 from sumo_rl_drive.sim.errors import (
     NetworkFileError,
     RouteNotFoundError,
+    SumoCommandError,
     SumoSessionError,
     UnknownIdError,
     WorkerError,
@@ -30,6 +31,7 @@ __all__ = [
     "Router",
     "SessionConfig",
     "StepReport",
+    "SumoCommandError",
     "SumoEngine",
     "SumoSession",
     "SumoSessionError",

@@ -5,14 +5,15 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable
 
+from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.sim.netfile import NetworkFileError
 
 
-class SumoSessionError(RuntimeError):
+class SumoSessionError(SumoRlDriveError, RuntimeError):
     """The SUMO session cannot be started or used as asked."""
 
 
-class UnknownIdError(KeyError, ValueError):
+class UnknownIdError(SumoRlDriveError, KeyError, ValueError):
     """An edge, lane or vehicle id that the loaded network or simulation does not have."""
 
     def __init__(self, kind: str, ident: str, known: Iterable[str], where: str = "") -> None:
@@ -36,17 +37,38 @@ class _PlainUnknownIdError(UnknownIdError):
         KeyError.__init__(self, message)
 
 
-class RouteNotFoundError(ValueError):
+class RouteNotFoundError(SumoRlDriveError, ValueError):
     """No route connects the two edges."""
 
 
-class WorkerError(RuntimeError):
+class WorkerError(SumoRlDriveError, RuntimeError):
     """The simulation worker process failed, hung or died."""
+
+
+class SumoCommandError(SumoRlDriveError, RuntimeError):
+    """SUMO refused a command (a libsumo ``TraCIException``): the command and SUMO's message.
+
+    Distinct from :class:`WorkerError`: the simulation is alive and answered, but said no.
+
+    Args:
+        command: the command SUMO refused, e.g. ``"vehicle.moveToXY('ego', ...)"``.
+        message: SUMO's own message.
+    """
+
+    def __init__(self, command: str, message: str) -> None:
+        self.command = command
+        self.sumo_message = message
+        super().__init__(f"SUMO refused {command}: {message}")
+
+    def __reduce__(self) -> tuple[type, tuple[str, str]]:
+        # picklable (errors cross the worker-process pipe)
+        return (SumoCommandError, (self.command, self.sumo_message))
 
 
 __all__ = [
     "NetworkFileError",
     "RouteNotFoundError",
+    "SumoCommandError",
     "SumoSessionError",
     "UnknownIdError",
     "WorkerError",

@@ -7,10 +7,12 @@ import os
 import re
 from pathlib import Path
 
+from sumo_rl_drive.errors import SumoRlDriveError
+
 BUNDLED_MAPS = ("highway_eight", "long_straights", "rural_junctions")
 
 
-class NetworkFileError(ValueError):
+class NetworkFileError(SumoRlDriveError, ValueError):
     """A network file is missing, unreadable or not a SUMO network."""
 
 

@@ -6,6 +6,8 @@ import zlib
 
 import numpy as np
 
+from sumo_rl_drive.errors import ConfigError
+
 
 class EpisodeSeeds:
     """Derives independent, named random streams from one episode seed.
@@ -16,7 +18,7 @@ class EpisodeSeeds:
 
     def __init__(self, seed: int) -> None:
         if not isinstance(seed, int | np.integer) or seed < 0:
-            raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+            raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
         self.seed = int(seed)
         self._root = np.random.SeedSequence(self.seed)
         # SUMO takes a 32-bit signed seed

@@ -7,8 +7,10 @@ import shutil
 from functools import cache
 from pathlib import Path
 
+from sumo_rl_drive.errors import SumoRlDriveError
 
-class SumoNotFoundError(RuntimeError):
+
+class SumoNotFoundError(SumoRlDriveError, RuntimeError):
     """SUMO (the eclipse-sumo package or a SUMO_HOME installation) could not be found."""
 
 
