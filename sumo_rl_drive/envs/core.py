@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import gymnasium as gym
 import numpy as np
@@ -26,7 +26,9 @@ from sumo_rl_drive.road.base import LaneChange
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim import SessionConfig, SumoSession, resolve_network
 from sumo_rl_drive.sim.egos import EgoReport
+from sumo_rl_drive.sim.errors import RecoveryError
 from sumo_rl_drive.sim.obstacles import OBSTACLE_TYPE
+from sumo_rl_drive.sim.protocol import CarSpec, EpisodeSpec
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.vehicle.collision import CollisionKind, check_collision, neighbour_boxes
 from sumo_rl_drive.vehicle.ego import EgoVehicle
@@ -34,6 +36,8 @@ from sumo_rl_drive.vehicle.ego import EgoVehicle
 EGO = "ego"
 OFFSET_TOLERANCE = 0.01  # SUMO stores lane shapes to 1 cm: lane spacings vary by that [m]
 
+
+Isolation = Literal["auto", "process", "inprocess"]
 
 _NO_FLAGS = np.zeros(0, dtype=bool)
 _NO_FLAGS.flags.writeable = False
@@ -47,6 +51,11 @@ class DrivingEnv(gym.Env[Any, Any]):
         action_type: "continuous" (Box) or "discrete" (relative control).
         render_mode: None or "rgb_array" (top-down RGB view).
         network: a SUMO network replacing the task's map.
+        sim_isolation: where SUMO runs: "auto" (in this process when it is free, else in a
+            worker process), "process" (always a worker: a SUMO crash cannot take this
+            process down, and a lost worker is replaced without the agent noticing) or
+            "inprocess".
+        sim_timeout: a worker that does not answer a step within this is replaced [s].
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
@@ -57,6 +66,8 @@ class DrivingEnv(gym.Env[Any, Any]):
         action_type: str = "continuous",
         render_mode: str | None = None,
         network: str | Path | None = None,
+        sim_isolation: Isolation = "auto",
+        sim_timeout: float = 10.0,
     ) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
@@ -65,6 +76,15 @@ class DrivingEnv(gym.Env[Any, Any]):
         self.config = config
         self.render_mode = render_mode
         self.net_path = resolve_network(config.network)
+        if sim_isolation not in ("auto", "process", "inprocess"):
+            raise ValueError(
+                f"sim_isolation must be 'auto', 'process' or 'inprocess', got {sim_isolation!r}"
+            )
+        self._session_config = SessionConfig(
+            network=self.net_path,
+            isolation=sim_isolation,
+            worker_timeout=sim_timeout,
+        )
         self.road = SumoRoadMap.from_network(self.net_path)
         self.action_spec: ActionSpec = make_action(config.controls, action_type)
         if config.observation not in VECTORS:
@@ -86,6 +106,7 @@ class DrivingEnv(gym.Env[Any, Any]):
         self.ego = EgoVehicle(EGO, self.road)
         self.session: SumoSession | None = None
         self.state: DrivingState | None = None
+        self._last_obs: Any = None
         self.navigator: Navigator | None = None
         self._steps = 0
         self._controls = Controls()
@@ -102,12 +123,7 @@ class DrivingEnv(gym.Env[Any, Any]):
         super().reset(seed=seed)
         episode_seed = int(self.np_random.integers(2**31 - 1))
         seeds = EpisodeSeeds(episode_seed)
-        session = self._session()
-        engine = session.engine
-        engine.configure_traffic(self.config.traffic)
-        engine.configure_front_vehicle(EGO, self.config.front_vehicle)
-        engine.configure_obstacles(EGO, self.config.obstacles)
-        session.reset(episode_seed)
+        engine = self._session().engine
         rng = seeds.rng("env.spawn")
         index = int(rng.integers(len(self.spawns)))
         if options and "spawn" in options:
@@ -117,18 +133,27 @@ class DrivingEnv(gym.Env[Any, Any]):
                     f"{self.config.name}: options['spawn'] = {index} is not a spawn point "
                     f"index (0-{len(self.spawns) - 1})"
                 )
+        self.state = None  # until the episode has begun
         lane, s = self.spawns[index]
         self.ego.place(lane, s, self.config.spawn.speed / 3.6)
         self._remember_road_end(lane, s)
+        cfg = self.config
+        route: tuple[str, ...] = ()
+        if cfg.navigation is not None:
+            if self.navigator is None:
+                self.navigator = Navigator(cfg.navigation, engine.get_topology(), self.road)
+            start_edge = self.road.lane(lane).road
+            route = self.navigator.new_route(engine, start_edge, seeds.rng("env.route")).edges
         front_lane, front_s = self.ego.front_position()
         p = self.ego.params
-        engine.add_ego(
-            EGO, front_lane, front_s, self.config.spawn.speed / 3.6, p.length, p.width,
-            twin=not self.config.solo,
+        car = CarSpec(
+            EGO, front_lane, front_s, cfg.spawn.speed / 3.6, self.ego.sumo_move(), p.length,
+            p.width, twin=not cfg.solo, front_vehicle=cfg.front_vehicle,
+            obstacles=cfg.obstacles, route=route,
         )  # fmt: skip
-        engine.start_controllers()
-        engine.populate_traffic()
-        cfg = self.config
+        step = engine.begin_episode(
+            EpisodeSpec(episode_seed, (car,), cfg.traffic, cfg.neighbour_radius)
+        )
         self._throttle = (
             ThrottleScheduler(cfg.throttle, seeds.rng("env.throttle")) if cfg.throttle else None
         )
@@ -137,16 +162,12 @@ class DrivingEnv(gym.Env[Any, Any]):
             if cfg.target_speed
             else None
         )
-        if cfg.navigation is not None:
-            if self.navigator is None:
-                self.navigator = Navigator(cfg.navigation, engine.get_topology(), self.road)
-            self.navigator.new_route(engine, self.road.lane(lane).road, seeds.rng("env.route"))
         self._steps = 0
         self._controls = Controls()
         self._prev_lane = self.ego.last_lane
-        step = engine.step_egos([self.ego.sumo_move()], self.config.neighbour_radius)
         self.state = self._make_state(step.egos[EGO], self._controls, self._controls, reset=True)
-        return self.observation_builder.observe(self.state), self._info(self.state)
+        self._last_obs = self.observation_builder.observe(self.state)
+        return self._last_obs, self._info(self.state)
 
     def _remember_road_end(self, lane: str, s: float) -> None:
         """Where the straight road from the spawn point ends (for "target 0 near the end")."""
@@ -175,11 +196,16 @@ class DrivingEnv(gym.Env[Any, Any]):
         self.ego.drive(controls.throttle, controls.steer)
         self.ego.locate()
         assert self.session is not None
-        step = self.session.engine.step_egos([self.ego.sumo_move()], self.config.neighbour_radius)
-        self._steps += 1
-        # 3. observe, 4. reward, 5. end, 6. info
-        self.state = self._make_state(step.egos[EGO], controls, prev)
-        obs = self.observation_builder.observe(self.state)
+        try:
+            step = self.session.engine.step_egos(
+                [self.ego.sumo_move()], self.config.neighbour_radius
+            )
+            self._steps += 1
+            # 3. observe, 4. reward, 5. end, 6. info
+            self.state = self._make_state(step.egos[EGO], controls, prev)
+        except RecoveryError as exc:
+            return self._simulation_lost(exc)
+        obs = self._last_obs = self.observation_builder.observe(self.state)
         reward = float(self.reward_fn(self.state))
         terminated = self.state.terminal or self.state.success
         truncated = self._steps >= self.config.time_limit and not terminated
@@ -198,8 +224,18 @@ class DrivingEnv(gym.Env[Any, Any]):
     # ------------------------------------------------------------------ internals
     def _session(self) -> SumoSession:
         if self.session is None:
-            self.session = SumoSession(SessionConfig(network=self.net_path)).start()
+            self.session = SumoSession(self._session_config).start()
         return self.session
+
+    def _simulation_lost(self, exc: RecoveryError) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        """The simulation worker was lost and its replacement could not replay the episode:
+        the episode ends here, truncated, with the last observation, reward 0 and
+        ``info["sim_lost"]`` saying why; the next reset starts afresh."""
+        assert self.state is not None
+        info = self._info(self.state)
+        info["sim_lost"] = str(exc)
+        self.state = None
+        return self._last_obs, 0.0, False, True, info
 
     def _scene_renderer(self) -> Any:
         if self._renderer is None:
@@ -305,4 +341,5 @@ class DrivingEnv(gym.Env[Any, Any]):
             "is_success": s.success,
             "throttle": s.controls.throttle,
             "steer": s.controls.steer,
+            "sim_restarts": self.session.episode_restarts if self.session else 0,
         }

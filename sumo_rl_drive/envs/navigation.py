@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from sumo_rl_drive.envs.config import NavigationConfig
 from sumo_rl_drive.road.base import RoadMap
 from sumo_rl_drive.sim.errors import RouteNotFoundError
+from sumo_rl_drive.sim.protocol import EngineCommands
 from sumo_rl_drive.sim.routing import Instruction, NavigationPlan, Route
 from sumo_rl_drive.sim.topology import Topology
 
@@ -41,8 +41,9 @@ class Navigator:
         self.target_xy = (0.0, 0.0)
         self.reroutes = 0
 
-    def new_route(self, engine: Any, start_edge: str, rng: np.random.Generator) -> Route:
-        """A random route from ``start_edge`` whose length is within the configured range."""
+    def new_route(self, engine: EngineCommands, start_edge: str, rng: np.random.Generator) -> Route:
+        """A random route from ``start_edge`` whose length is within the configured range
+        (the ego's SUMO twin gets it with the episode: ``CarSpec.route``)."""
         cfg = self.config
         pool = [e for e in self.topo.edges if self.topo.same_component(start_edge, e)]
         pool.sort()
@@ -55,10 +56,9 @@ class Navigator:
             target = pool[int(rng.integers(len(pool)))]
             if target == start_edge:
                 continue
-            route: Route = engine.router.route(start_edge, target)
+            route = engine.route(start_edge, target)
             if cfg.min_route_length <= route.length <= cfg.max_route_length:
                 self._set(route, float(rng.uniform(0.3, 0.7)))
-                engine.set_ego_route("ego", list(route.edges))
                 return route
         raise RouteNotFoundError(
             f"no route of {cfg.min_route_length:.0f}-{cfg.max_route_length:.0f} m from edge "
@@ -77,7 +77,7 @@ class Navigator:
         )
 
     def status(
-        self, engine: Any, lane: str, s: float, x: float, y: float, speed_kmh: float
+        self, engine: EngineCommands, lane: str, s: float, x: float, y: float, speed_kmh: float
     ) -> NavigationStatus:
         """Instruction, distance, target velocity and success for the ego at ``s`` on ``lane``."""
         assert self.plan is not None, "call new_route first"
@@ -95,10 +95,10 @@ class Navigator:
         success = xy <= cfg.target_radius and speed_kmh < cfg.stopped_speed
         return NavigationStatus(instruction, along, target, xy, success)
 
-    def _reroute(self, engine: Any, edge: str) -> None:
+    def _reroute(self, engine: EngineCommands, edge: str) -> None:
         """The ego left the route: plan anew from where it is (as a satnav would)."""
         try:
-            route = engine.router.route(edge, self.target_edge)
+            route = engine.route(edge, self.target_edge)
         except (RouteNotFoundError, KeyError, ValueError):
             return
         self.reroutes += 1

@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from sumo_rl_drive.envs.config import TaskConfig
-from sumo_rl_drive.envs.core import DrivingEnv
+from sumo_rl_drive.envs.core import DrivingEnv, Isolation
 from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
 
 
@@ -21,6 +21,9 @@ class TaskEnv(DrivingEnv):
         network: a SUMO network (.net.xml or .net.xml.gz) replacing the map; spawn points,
             routes and targets are then derived from it.
         config: a :class:`TaskConfig` instead of a scenario file.
+        sim_isolation: "auto", "process" (SUMO always in a worker process, replaced when it
+            is lost) or "inprocess" (see :class:`DrivingEnv`).
+        sim_timeout: a worker that does not answer a step within this is replaced [s].
     """
 
     TASK: ClassVar[str] = ""
@@ -32,10 +35,12 @@ class TaskEnv(DrivingEnv):
         scenario: str | os.PathLike[str] | None = None,
         network: str | Path | None = None,
         config: TaskConfig | None = None,
+        sim_isolation: Isolation = "auto",
+        sim_timeout: float = 10.0,
         **unexpected: Any,
     ) -> None:
         if unexpected:
             raise TypeError(f"{self.TASK}: unexpected arguments {sorted(unexpected)}")
         if config is None:
             config = load_scenario(scenario if scenario is not None else scenario_path(self.TASK))
-        super().__init__(config, action_type, render_mode, network)
+        super().__init__(config, action_type, render_mode, network, sim_isolation, sim_timeout)

@@ -39,6 +39,22 @@ class SessionConfig(_Frozen):
             "'process' (a worker process), 'auto' (in-process when free, else a worker)"
         ),
     )
+    worker_timeout: float = Field(
+        default=10.0,
+        gt=0.0,
+        description=(
+            "a worker that does not answer a command within this is taken as hung, killed "
+            "and replaced [s]; loading commands get at least 5 x the worker's start time"
+        ),
+    )
+    worker_start_timeout: float = Field(
+        default=120.0, gt=0.0, description="a new worker must have loaded the network by then [s]"
+    )
+    max_restarts: int = Field(
+        default=3,
+        ge=0,
+        description="workers started in a row to recover one lost command (0: no recovery)",
+    )
     extra_args: tuple[str, ...] = Field(default=(), description="further SUMO command-line options")
 
 

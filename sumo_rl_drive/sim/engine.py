@@ -24,7 +24,8 @@ from sumo_rl_drive.sim.front_vehicle import FrontVehicle
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
 from sumo_rl_drive.sim.netfile import check_network_file
 from sumo_rl_drive.sim.obstacles import Obstacles
-from sumo_rl_drive.sim.routing import Router
+from sumo_rl_drive.sim.protocol import EpisodeSpec
+from sumo_rl_drive.sim.routing import Route, Router
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
 from sumo_rl_drive.sim.topology import Topology, road_ahead
@@ -81,10 +82,12 @@ def sumo_args(config: SessionConfig, seed: int) -> list[str]:
 class SumoEngine:
     """libsumo, the network topology, and the traffic components of one simulation.
 
-    Lifecycle: :meth:`start` once, :meth:`reset` at each episode start, :meth:`step` per step,
-    :meth:`close` at the end. Components (``traffic``, ``router``, per-ego ``front`` vehicles
-    and ``obstacles``) are plain attributes; through a worker proxy they are reached the same
-    way (``engine.traffic.count()``).
+    Lifecycle: :meth:`start` once, :meth:`begin_episode` (or, for tools, :meth:`reset`) at each
+    episode start, :meth:`step_egos` (or :meth:`step`) per step, :meth:`close` at the end. It
+    satisfies :class:`~sumo_rl_drive.sim.protocol.EngineCommands`, the commands a worker
+    answers too. Components (``traffic``, ``router``, per-ego ``front`` vehicles and
+    ``obstacles``) are plain attributes, reachable in this process only
+    (``session.local_engine``).
     """
 
     def __init__(self) -> None:
@@ -148,8 +151,9 @@ class SumoEngine:
         self.neighbours = NeighbourQuery(self.api)
         self._begin_episode()
 
-    def reset(self, seed: int | None = None) -> None:
-        """Reload the simulation (time 0, no vehicles, SUMO re-seeded) and restart components.
+    def reset(self, seed: int | None = None) -> int:
+        """Reload the simulation (time 0, no vehicles, SUMO re-seeded) and restart components;
+        returns the episode seed used (``None``: derived from the previous one).
 
         Reloading (``libsumo.load``) was measured the fastest way to a clean state that also
         re-seeds SUMO: see docs/simulation.md.
@@ -160,6 +164,32 @@ class SumoEngine:
         self.api.load(sumo_args(self.config, self.seeds.sumo_seed))
         self.neighbours = NeighbourQuery(self.api)
         self._begin_episode()
+        return self.seeds.seed
+
+    def begin_episode(self, episode: EpisodeSpec) -> EgoStep:
+        """Start the episode ``episode`` describes and take its first step.
+
+        In this order: traffic and per-car front-vehicle and obstacle settings, reload seeded
+        from ``episode.seed`` (:meth:`reset`), each car inserted (:meth:`add_ego`), their
+        controllers started, the traffic inserted, the cars' routes set, and one
+        :meth:`step_egos` with every car at its ``move``. The settings replace earlier ones,
+        so the episode depends on nothing before this call.
+        """
+        self._require()
+        self._traffic_config = episode.traffic
+        self._front_config = {c.vid: c.front_vehicle for c in episode.cars}
+        self._obstacle_config = {c.vid: c.obstacles for c in episode.cars}
+        self.reset(episode.seed)
+        for car in episode.cars:
+            self.add_ego(
+                car.vid, car.lane, car.pos, car.speed, car.length, car.width, twin=car.twin
+            )
+        self.start_controllers()
+        self.populate_traffic()
+        for car in episode.cars:
+            if car.route:
+                self.set_ego_route(car.vid, list(car.route))
+        return self.step_egos([c.move for c in episode.cars], episode.neighbour_radius)
 
     def _begin_episode(self) -> None:
         self.counters = EpisodeCounters()
@@ -442,6 +472,11 @@ class SumoEngine:
 
     def get_topology(self) -> Topology:
         return self.topology
+
+    def route(self, from_edge: str, to_edge: str) -> Route:
+        """SUMO's fastest route from the start of ``from_edge`` to the end of ``to_edge``
+        (see :meth:`~sumo_rl_drive.sim.routing.Router.route`)."""
+        return self.router.route(from_edge, to_edge)
 
     def nearby(self, vid: str, radius: float = 100.0) -> Neighbours:
         """Vehicles within ``radius`` [m] of ``vid`` on its level (an overpass separates)."""

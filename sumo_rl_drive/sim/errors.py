@@ -45,6 +45,16 @@ class WorkerError(SumoRlDriveError, RuntimeError):
     """The simulation worker process failed, hung or died."""
 
 
+class WorkerLostError(WorkerError):
+    """The simulation worker died (killed, crashed, a SUMO fatal error) or stopped answering
+    within its timeout; a session in a worker recovers from it by itself."""
+
+
+class RecoveryError(WorkerError):
+    """A lost simulation could not be rebuilt: the replayed episode differs from what was
+    reported, or no new worker could be started. The episode is over; reset to go on."""
+
+
 class SumoCommandError(SumoRlDriveError, RuntimeError):
     """SUMO refused a command (a libsumo ``TraCIException``): the command and SUMO's message.
 
@@ -67,9 +77,11 @@ class SumoCommandError(SumoRlDriveError, RuntimeError):
 
 __all__ = [
     "NetworkFileError",
+    "RecoveryError",
     "RouteNotFoundError",
     "SumoCommandError",
     "SumoSessionError",
     "UnknownIdError",
     "WorkerError",
+    "WorkerLostError",
 ]

@@ -4,8 +4,10 @@ libsumo runs one simulation per process and a second ``libsumo.start`` silently 
 first. A session therefore claims this process's libsumo slot; a second live session in the
 same process (a training env and an evaluation env, say) runs its simulation in a worker
 process instead (``isolation="auto"``, the default), or fails with a clear error
-(``isolation="inprocess"``). Both kinds expose the same :class:`SumoEngine` methods through
-``session.engine``.
+(``isolation="inprocess"``); ``isolation="process"`` runs even the first one in a worker, so
+that nothing SUMO does can take this process down. Either way ``session.engine`` answers the
+same commands (:class:`~sumo_rl_drive.sim.protocol.EngineCommands`); in a worker it also
+survives the worker's death (see :mod:`sumo_rl_drive.sim.recovery`).
 """
 
 from __future__ import annotations
@@ -13,13 +15,14 @@ from __future__ import annotations
 import os
 import threading
 from pathlib import Path
-from typing import Any, cast
+from typing import Any
 
 from sumo_rl_drive.sim.config import SessionConfig
 from sumo_rl_drive.sim.engine import SumoEngine
 from sumo_rl_drive.sim.errors import SumoSessionError
 from sumo_rl_drive.sim.netfile import resolve_network
-from sumo_rl_drive.sim.worker import EngineWorker
+from sumo_rl_drive.sim.protocol import EngineCommands
+from sumo_rl_drive.sim.recovery import RecoveringEngine
 
 _slot_lock = threading.Lock()
 _slot_owner: int | None = None  # id() of the session holding this process's libsumo
@@ -69,7 +72,7 @@ class SumoSession:
         self.config = config.model_copy(update={"network": network})
         self.seed = seed
         self._engine: SumoEngine | None = None
-        self._worker: EngineWorker | None = None
+        self._remote: RecoveringEngine | None = None
         self._inprocess = False
 
     # ------------------------------------------------------------------ lifecycle
@@ -94,13 +97,7 @@ class SumoSession:
                 "simulation per process); close it first, or use isolation='auto' or "
                 "'process' to run this session in a worker process"
             )
-        self._worker = EngineWorker()
-        try:
-            self._worker.proxy.start(self.config, self.seed)
-        except BaseException:
-            self._worker.close()
-            self._worker = None
-            raise
+        self._remote = RecoveringEngine(self.config, self.seed)
         return self
 
     def close(self) -> None:
@@ -110,9 +107,9 @@ class SumoSession:
         if self._inprocess:
             _release(self)
             self._inprocess = False
-        if self._worker is not None:
-            self._worker.close()
-            self._worker = None
+        if self._remote is not None:
+            self._remote.close_worker()
+            self._remote = None
 
     def __enter__(self) -> SumoSession:
         return self.start()
@@ -129,29 +126,54 @@ class SumoSession:
     # ------------------------------------------------------------------ access
     @property
     def started(self) -> bool:
-        return self._engine is not None or self._worker is not None
+        return self._engine is not None or self._remote is not None
 
     @property
     def in_worker(self) -> bool:
         """Whether this session's simulation runs in a worker process."""
-        return self._worker is not None
+        return self._remote is not None
 
     @property
     def worker_pid(self) -> int | None:
-        return self._worker.pid if self._worker else None
+        """The process id of the current worker (a new one after a recovery), or None."""
+        return self._remote.worker.pid if self._remote else None
 
     @property
-    def engine(self) -> SumoEngine:
-        """The engine (or a proxy with the same methods, for a worker session)."""
+    def restarts(self) -> int:
+        """Workers started to replace lost ones, over the session's life."""
+        return self._remote.restarts if self._remote else 0
+
+    @property
+    def episode_restarts(self) -> int:
+        """Workers started to replace lost ones since the episode began."""
+        return self._remote.episode_restarts if self._remote else 0
+
+    @property
+    def engine(self) -> EngineCommands:
+        """The simulation's commands, wherever it runs."""
         if self._engine is not None:
             return self._engine
-        if self._worker is not None:
-            return cast(SumoEngine, self._worker.proxy)
+        if self._remote is not None:
+            return self._remote
         raise SumoSessionError("the SUMO session is not started (or already closed)")
 
-    def reset(self, seed: int | None = None) -> None:
-        """Start a new episode: clean simulation state, everything seeded from ``seed``."""
-        self.engine.reset(seed)
+    @property
+    def local_engine(self) -> SumoEngine:
+        """The in-process engine itself, components included (``traffic``, ``front``,
+        ``obstacles``, ``api``): for tools and tests; a session in a worker has none."""
+        if self._engine is not None:
+            return self._engine
+        if self._remote is not None:
+            raise SumoSessionError(
+                "this session's simulation runs in a worker process: only the commands of "
+                "session.engine reach it"
+            )
+        raise SumoSessionError("the SUMO session is not started (or already closed)")
+
+    def reset(self, seed: int | None = None) -> int:
+        """Start a new empty episode: clean simulation state, everything seeded from ``seed``;
+        returns the seed used."""
+        return self.engine.reset(seed)
 
     def call(self, domain: str, function: str, *args: Any) -> Any:
         """A raw libsumo call, wherever the simulation runs."""

@@ -1,9 +1,12 @@
-"""A SumoEngine in a worker process, reached through a proxy with the same methods.
+"""A SumoEngine in a worker process, reached through a typed proxy of its commands.
 
-libsumo runs one simulation per process, so a second session in a process runs here. The
-proxy forwards method calls by dotted path (``proxy.traffic.count()`` calls
-``engine.traffic.count()`` in the worker) over a socket pair; exceptions raised in the worker
-are re-raised in the caller with their type when it can be pickled, otherwise as WorkerError.
+libsumo runs one simulation per process, so a second session in a process (or any session
+with ``isolation="process"``) runs here. The proxy (:class:`WorkerProxy`) has one method per
+command of :class:`~sumo_rl_drive.sim.protocol.EngineCommands` and sends ``(name, args)`` over
+a socket pair; the worker answers those commands and no others. Exceptions raised in the
+worker are re-raised in the caller with their type when it can be pickled, otherwise as
+:class:`WorkerError`. A worker that dies or does not answer within the timeout raises
+:class:`WorkerLostError` (and is killed).
 
 The worker is its own interpreter (``python -m sumo_rl_drive.sim.worker_main FD``), not a
 multiprocessing child: multiprocessing's spawn and forkserver start a child by importing the
@@ -15,72 +18,67 @@ one-liner can each make several envs.
 from __future__ import annotations
 
 import os
+import signal
 import socket
 import subprocess
 import sys
 import traceback
 from multiprocessing.connection import Connection
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from sumo_rl_drive.sim.errors import WorkerError
+from sumo_rl_drive.sim.errors import WorkerError, WorkerLostError
+from sumo_rl_drive.sim.protocol import COMMANDS
+
+if TYPE_CHECKING:
+    from sumo_rl_drive.sim.config import SessionConfig, TrafficConfig
+    from sumo_rl_drive.sim.egos import EgoMove, EgoStep, StepReport
+    from sumo_rl_drive.sim.engine import EpisodeCounters
+    from sumo_rl_drive.sim.neighbours import Neighbours
+    from sumo_rl_drive.sim.protocol import EpisodeSpec
+    from sumo_rl_drive.sim.routing import Route
+    from sumo_rl_drive.sim.topology import Topology
 
 _CLOSE = "__close__"
+FATAL_ERRORS = frozenset({"FatalTraCIError"})
+"""libsumo exceptions after which its simulation is unusable: the worker exits after reporting
+one, and the caller sees the worker as lost."""
 
 
 def serve(conn: Connection) -> None:
-    """Answer requests on ``conn`` with a SumoEngine of this process until told to close."""
+    """Answer commands on ``conn`` with a SumoEngine of this process until told to close."""
     from sumo_rl_drive.sim.engine import SumoEngine
 
     engine = SumoEngine()
     while True:
         try:
-            msg = conn.recv()
+            name, args = conn.recv()
         except (EOFError, KeyboardInterrupt):
             break
-        path, args, kwargs = msg
-        if path == _CLOSE:
+        if name == _CLOSE:
             engine.close()
             conn.send(("ok", None))
             break
         try:
-            target: Any = engine
-            for part in path.split("."):
-                target = target[part] if isinstance(target, dict) else getattr(target, part)
-            result = target(*args, **kwargs) if callable(target) else target
-            conn.send(("ok", result))
+            if name not in COMMANDS:
+                raise WorkerError(f"the simulation worker has no command {name!r}")
+            conn.send(("ok", getattr(engine, name)(*args)))
         except BaseException as exc:
             tb = traceback.format_exc()
+            status = "fatal" if type(exc).__name__ in FATAL_ERRORS else "err"
             try:
-                conn.send(("err", (exc, tb)))
+                conn.send((status, (exc, tb)))
             except Exception:
-                conn.send(("err", (WorkerError(f"{type(exc).__name__}: {exc}"), tb)))
+                conn.send((status, (WorkerError(f"{type(exc).__name__}: {exc}"), tb)))
+            if status == "fatal":
+                break
     conn.close()
 
 
-class RemotePath:
-    """An attribute path on the worker's engine; calling it calls the method there."""
-
-    def __init__(self, worker: EngineWorker, path: str) -> None:
-        self._worker = worker
-        self._path = path
-
-    def __getattr__(self, name: str) -> RemotePath:
-        if name.startswith("__"):
-            raise AttributeError(name)
-        return RemotePath(self._worker, f"{self._path}.{name}" if self._path else name)
-
-    def __getitem__(self, key: str) -> RemotePath:
-        return RemotePath(self._worker, f"{self._path}.{key}" if self._path else key)
-
-    def __call__(self, *args: Any, **kwargs: Any) -> Any:
-        return self._worker.request(self._path, args, kwargs)
-
-
 class EngineWorker:
-    """Starts a worker process holding a SumoEngine; ``proxy`` mimics that engine."""
+    """A worker process holding a SumoEngine, and the socket to it."""
 
-    def __init__(self, timeout: float = 120.0) -> None:
+    def __init__(self) -> None:
         ours, theirs = socket.socketpair()
         self._conn = Connection(ours.detach())
         fd = theirs.detach()
@@ -99,11 +97,10 @@ class EngineWorker:
             )
         finally:
             os.close(fd)
-        self.timeout = timeout
         self.closed = False
 
     @property
-    def pid(self) -> int | None:
+    def pid(self) -> int:
         return self._process.pid
 
     def alive(self) -> bool:
@@ -115,39 +112,58 @@ class EngineWorker:
         except subprocess.TimeoutExpired:
             return None
 
-    def request(self, path: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> Any:
+    def request(self, name: str, args: tuple[Any, ...], timeout: float) -> Any:
+        """Run command ``name`` in the worker; its result, or its exception re-raised.
+
+        Raises:
+            WorkerLostError: the worker died, or did not answer within ``timeout`` [s] (it is
+                then killed).
+        """
         if self.closed:
-            raise WorkerError("the simulation worker is closed")
+            raise WorkerLostError("the simulation worker is closed")
         try:
-            self._conn.send((path, args, kwargs))
-            if not self._conn.poll(self.timeout):
+            self._conn.send((name, args))
+            if not self._conn.poll(timeout):
                 self.kill()
-                raise WorkerError(f"simulation worker did not answer {path!r} in {self.timeout} s")
+                raise WorkerLostError(
+                    f"the simulation worker did not answer {name!r} within {timeout:g} s"
+                )
             status, payload = self._conn.recv()
-        except (EOFError, BrokenPipeError, ConnectionResetError) as exc:
-            code = self._exit_code(2.0)
+        except (EOFError, OSError) as exc:
             self.closed = True
-            raise WorkerError(f"simulation worker died during {path!r} (exit code {code})") from exc
+            raise WorkerLostError(
+                f"the simulation worker died during {name!r} ({self._death()})"
+            ) from exc
         if status == "ok":
             return payload
         error, tb = payload
+        if status == "fatal":
+            self.kill()
+            raise WorkerLostError(
+                f"SUMO failed fatally during {name!r}: {type(error).__name__}: {error}"
+            )
         if isinstance(error, BaseException):
             error.add_note(f"raised in the simulation worker:\n{tb}")
             raise error
         raise WorkerError(str(error))
 
-    @property
-    def proxy(self) -> RemotePath:
-        return RemotePath(self, "")
+    def _death(self) -> str:
+        code = self._exit_code(2.0)
+        if code is None:
+            return "still running"
+        if code < 0:
+            return f"killed by {signal.Signals(-code).name}"
+        return f"exit code {code}"
 
     def close(self) -> None:
         if self.closed:
+            self._conn.close()
             return
         try:
-            self._conn.send((_CLOSE, (), {}))
+            self._conn.send((_CLOSE, ()))
             if self._conn.poll(10.0):
                 self._conn.recv()
-        except (EOFError, BrokenPipeError, OSError):
+        except (EOFError, OSError):
             pass
         self.closed = True
         if self._exit_code(10.0) is None:
@@ -155,7 +171,100 @@ class EngineWorker:
         self._conn.close()
 
     def kill(self) -> None:
+        """SIGKILL the worker (also when it is stopped) and wait for it."""
         self.closed = True
         if self.alive():
             self._process.kill()
             self._exit_code(5.0)
+
+
+class WorkerProxy:
+    """The engine commands, each sent to a worker (:class:`EngineWorker`).
+
+    Satisfies :class:`~sumo_rl_drive.sim.protocol.EngineCommands`; every method goes through
+    :meth:`_send`, which subclasses override (the session's recovering engine journals and
+    replays there).
+
+    Args:
+        worker: the worker process.
+        timeout: a command not answered within this [s] counts as a hung worker.
+    """
+
+    def __init__(self, worker: EngineWorker, timeout: float = 10.0) -> None:
+        self.worker = worker
+        self.timeout = timeout
+
+    def _send(self, name: str, args: tuple[Any, ...]) -> Any:
+        return self.worker.request(name, args, self.timeout)
+
+    # ------------------------------------------------------------------ the commands
+    def start(self, config: SessionConfig, seed: int = 0) -> None:
+        self._send("start", (config, seed))
+
+    def close(self) -> None:
+        self._send("close", ())
+
+    def ping(self) -> str:
+        result: str = self._send("ping", ())
+        return result
+
+    def begin_episode(self, episode: EpisodeSpec) -> EgoStep:
+        result: EgoStep = self._send("begin_episode", (episode,))
+        return result
+
+    def step_egos(self, moves: list[EgoMove], radius: float = 60.0) -> EgoStep:
+        result: EgoStep = self._send("step_egos", (moves, radius))
+        return result
+
+    def set_ego_route(self, vid: str, edges: list[str]) -> None:
+        self._send("set_ego_route", (vid, edges))
+
+    def route(self, from_edge: str, to_edge: str) -> Route:
+        result: Route = self._send("route", (from_edge, to_edge))
+        return result
+
+    def get_topology(self) -> Topology:
+        result: Topology = self._send("get_topology", ())
+        return result
+
+    def nearby(self, vid: str, radius: float = 100.0) -> Neighbours:
+        result: Neighbours = self._send("nearby", (vid, radius))
+        return result
+
+    def reset(self, seed: int | None = None) -> int:
+        result: int = self._send("reset", (seed,))
+        return result
+
+    def configure_traffic(self, config: TrafficConfig) -> None:
+        self._send("configure_traffic", (config,))
+
+    def add_vehicle(
+        self,
+        vid: str,
+        edges: list[str],
+        lane: int = 0,
+        pos: float = 0.0,
+        speed: float = 0.0,
+        vtype: str = "DEFAULT_VEHTYPE",
+        ego: bool = False,
+    ) -> None:
+        self._send("add_vehicle", (vid, edges, lane, pos, speed, vtype, ego))
+
+    def step(self) -> StepReport:
+        result: StepReport = self._send("step", ())
+        return result
+
+    def run(self, steps: int) -> EpisodeCounters:
+        result: EpisodeCounters = self._send("run", (steps,))
+        return result
+
+    def sim_time(self) -> float:
+        result: float = self._send("sim_time", ())
+        return result
+
+    def vehicle_ids(self) -> list[str]:
+        result: list[str] = self._send("vehicle_ids", ())
+        return result
+
+    def call(self, domain: str, function: str, *args: Any) -> Any:
+        return self._send("call", (domain, function, *args))

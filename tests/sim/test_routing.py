@@ -39,7 +39,7 @@ def test_every_instruction_kind_occurs(rural: SumoSession) -> None:
 def test_lane_change_before_a_left_turn_from_the_main_street(rural: SumoSession) -> None:
     topo = rural.engine.get_topology()
     # eastbound on the main street, then left (north) at J22
-    route = rural.engine.router.route("J12_J22", "J22_J23")
+    route = rural.engine.route("J12_J22", "J22_J23")
     assert route.edges == ("J12_J22", "J22_J23")
     plan = NavigationPlan(topo, route, approach_distance=50.0)
     length = topo.edges["J12_J22"].length
@@ -47,7 +47,7 @@ def test_lane_change_before_a_left_turn_from_the_main_street(rural: SumoSession)
     assert plan.state("J12_J22_0", length - 20.0).instruction == Instruction.CHANGE_LANE_LEFT
     assert plan.state("J12_J22_1", length - 20.0).instruction == Instruction.LEFT
     # right turn from the left lane needs a change to the right
-    route = rural.engine.router.route("J12_J22", "-J21_J22")
+    route = rural.engine.route("J12_J22", "-J21_J22")
     plan = NavigationPlan(topo, route)
     assert plan.state("J12_J22_1", length - 5.0).instruction == Instruction.CHANGE_LANE_RIGHT
     assert plan.state("J12_J22_0", length - 5.0).instruction == Instruction.RIGHT
@@ -55,11 +55,11 @@ def test_lane_change_before_a_left_turn_from_the_main_street(rural: SumoSession)
 
 def test_straight_and_follow_lane(rural: SumoSession) -> None:
     topo = rural.engine.get_topology()
-    plan = NavigationPlan(topo, rural.engine.router.route("J12_J22", "J22_J32"))
+    plan = NavigationPlan(topo, rural.engine.route("J12_J22", "J22_J32"))
     length = topo.edges["J12_J22"].length
     assert plan.state("J12_J22_0", length - 10.0).instruction == Instruction.STRAIGHT
     # J00 is a bend (two roads): no choice there, so "follow lane" right up to it
-    plan = NavigationPlan(topo, rural.engine.router.route("-J00_J10", "J00_J01"))
+    plan = NavigationPlan(topo, rural.engine.route("-J00_J10", "J00_J01"))
     assert plan.state("-J00_J10_0", topo.edges["-J00_J10"].length - 2.0).instruction == (
         Instruction.FOLLOW_LANE
     )
@@ -68,7 +68,7 @@ def test_straight_and_follow_lane(rural: SumoSession) -> None:
 def test_distance_to_target_and_a_vehicle_following_the_route(rural: SumoSession) -> None:
     e = rural.engine
     topo = e.get_topology()
-    route = e.router.route("J01_J11", "J32_J42")
+    route = e.route("J01_J11", "J32_J42")
     plan = NavigationPlan(topo, route, target_pos=30.0)
     assert plan.state("J01_J11_0", 0.0).distance_to_target == pytest.approx(
         route.length - topo.edges["J32_J42"].length + 30.0, abs=1e-6
@@ -97,10 +97,10 @@ def test_unreachable_target_and_unknown_edges(rural: SumoSession) -> None:
     from sumo_rl_drive.sim import UnknownIdError
 
     with pytest.raises(UnknownIdError, match="unknown edge 'J99'"):
-        rural.engine.router.route("J99", "J00_J01")
+        rural.engine.route("J99", "J00_J01")
     with SumoSession("highway_eight") as hw:
         # the two carriageways of the eight are not connected (no U-turns)
         with pytest.raises(
             RouteNotFoundError, match="no route from edge 'east_1' to edge '-east_1'"
         ):
-            hw.engine.router.route("east_1", "-east_1")
+            hw.engine.route("east_1", "-east_1")

@@ -45,7 +45,7 @@ def test_second_session_runs_in_a_worker_and_leaves_the_first_intact() -> None:
         assert b.engine.vehicle_ids() == []
         # errors raised in the worker arrive with their type and message
         with pytest.raises(UnknownIdError, match="unknown edge 'nope'"):
-            b.engine.router.route("J00_J01", "nope")
+            b.engine.route("J00_J01", "nope")
         b.reset(seed=3)
         assert b.engine.sim_time() == 0.0
         assert a.engine.sim_time() == pytest.approx(2.0)
