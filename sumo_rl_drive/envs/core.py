@@ -16,12 +16,14 @@ import numpy as np
 
 from sumo_rl_drive.envs.actions import ActionSpec, make_action
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.errors import ResetNeededError
 from sumo_rl_drive.envs.navigation import Navigator
 from sumo_rl_drive.envs.observations import VECTORS, PixelObservation, VectorObservation
 from sumo_rl_drive.envs.rewards import REWARDS
 from sumo_rl_drive.envs.schedules import TargetSpeedScheduler, ThrottleScheduler
 from sumo_rl_drive.envs.spawn import resolve_spawns, straight_length
 from sumo_rl_drive.envs.state import NO_FRONT_DISTANCE, Controls, DrivingState, Scene
+from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.road.base import LaneChange
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim import SessionConfig, SumoSession, resolve_network
@@ -35,6 +37,7 @@ from sumo_rl_drive.vehicle.ego import EgoVehicle
 
 EGO = "ego"
 OFFSET_TOLERANCE = 0.01  # SUMO stores lane shapes to 1 cm: lane spacings vary by that [m]
+RESET_OPTIONS = ("spawn",)  # the keys reset(options=...) takes
 
 
 Isolation = Literal["auto", "process", "inprocess"]
@@ -106,6 +109,8 @@ class DrivingEnv(gym.Env[Any, Any]):
         self.ego = EgoVehicle(EGO, self.road)
         self.session: SumoSession | None = None
         self.state: DrivingState | None = None
+        self._no_episode = "reset() was never called"  # why there is no episode (state None)
+        self._ended: str | None = None  # "terminated" / "truncated": the episode is over
         self._last_obs: Any = None
         self.navigator: Navigator | None = None
         self._steps = 0
@@ -119,7 +124,15 @@ class DrivingEnv(gym.Env[Any, Any]):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[Any, dict[str, Any]]:
         """Start an episode. ``seed`` seeds everything (SUMO and every random choice);
-        ``options={"spawn": i}`` picks spawn point i instead of a random one."""
+        ``options={"spawn": i}`` picks spawn point i instead of a random one.
+
+        Raises:
+            ConfigError: a bad ``seed`` or ``options`` (checked first: the env is as it was).
+            Any error after that leaves the env needing a reset (``step`` raises
+            :class:`ResetNeededError` until a reset succeeds).
+        """
+        self._check_reset_arguments(seed, options)
+        self.state, self._ended, self._no_episode = None, None, "the last reset() failed"
         super().reset(seed=seed)
         episode_seed = int(self.np_random.integers(2**31 - 1))
         seeds = EpisodeSeeds(episode_seed)
@@ -184,8 +197,20 @@ class DrivingEnv(gym.Env[Any, Any]):
         return left - ((box.x - x0) * c + (box.y - y0) * s_)
 
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        """One 0.1 s step (see docs/envs.md).
+
+        Raises:
+            ResetNeededError: no episode to go on with (never reset, closed, a failed reset,
+                or the episode ended); nothing is changed.
+            InvalidActionError: an action outside the action space; nothing is changed.
+        """
         if self.state is None:
-            raise RuntimeError("call reset() before step()")
+            raise ResetNeededError(f"{self.config.name}: {self._no_episode}; call reset() first")
+        if self._ended is not None:
+            raise ResetNeededError(
+                f"{self.config.name}: the episode has ended ({self._ended}); call reset() to "
+                "start the next one"
+            )
         # 1. apply the action (and what the agent does not control)
         prev = self._controls
         controls = self.action_spec.apply(action, prev, where=self.config.name)
@@ -204,11 +229,14 @@ class DrivingEnv(gym.Env[Any, Any]):
             # 3. observe, 4. reward, 5. end, 6. info
             self.state = self._make_state(step.egos[EGO], controls, prev)
         except RecoveryError as exc:
+            self._no_episode = f"the simulation was lost ({exc})"
             return self._simulation_lost(exc)
         obs = self._last_obs = self.observation_builder.observe(self.state)
         reward = float(self.reward_fn(self.state))
         terminated = self.state.terminal or self.state.success
         truncated = self._steps >= self.config.time_limit and not terminated
+        if terminated or truncated:
+            self._ended = "terminated" if terminated else "truncated"
         return obs, reward, terminated, truncated, self._info(self.state)
 
     def render(self) -> np.ndarray | None:
@@ -217,9 +245,37 @@ class DrivingEnv(gym.Env[Any, Any]):
         return self._scene_renderer().frame(self.state)
 
     def close(self) -> None:
+        """End the simulation; ``step`` then raises ResetNeededError, ``reset`` starts anew."""
+        self.state, self._no_episode = None, "the env is closed"
         if self.session is not None:
             self.session.close()
             self.session = None
+
+    def _check_reset_arguments(self, seed: object, options: dict[str, Any] | None) -> None:
+        """Refuse a bad ``seed`` or ``options`` before anything changes (ConfigError)."""
+        name = self.config.name
+        if seed is not None and (
+            isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0
+        ):
+            raise ConfigError(f"{name}: reset(seed={seed!r}): a seed is an integer >= 0 or None")
+        if options is None:
+            return
+        if not isinstance(options, dict):
+            raise ConfigError(f"{name}: reset(options={options!r}) must be a dict or None")
+        unknown = sorted(map(str, set(options) - set(RESET_OPTIONS)))
+        if unknown:
+            raise ConfigError(
+                f"{name}: unknown reset option(s) {', '.join(unknown)}; known: "
+                f"{', '.join(RESET_OPTIONS)}"
+            )
+        spawn = options.get("spawn")
+        n = len(self.spawns)
+        if spawn is not None and (
+            isinstance(spawn, bool) or not isinstance(spawn, int | np.integer) or not 0 <= spawn < n
+        ):
+            raise ConfigError(
+                f"{name}: options['spawn'] = {spawn!r} is not a spawn point index (0-{n - 1})"
+            )
 
     # ------------------------------------------------------------------ internals
     def _session(self) -> SumoSession:

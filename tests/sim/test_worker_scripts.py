@@ -17,7 +17,8 @@ envs = [gym.make(f"sumo_rl_drive/{t}") for t in
 for seed, env in enumerate(envs):
     env.reset(seed=seed)
     for _ in range(20):
-        env.step(env.action_space.sample())
+        if any(env.step(env.action_space.sample())[2:4]):
+            env.reset()
 print("in worker:", [env.unwrapped.session.in_worker for env in envs])
 for env in envs:
     env.close()
