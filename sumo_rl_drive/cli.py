@@ -37,7 +37,27 @@ def _cmd_networks_render(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_soak(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.soak import format_sample, soak, summary
+
+    console.print(f"soak: {args.soak_steps:,} steps of {args.soak_task}, random actions")
+    kwargs = {} if args.soak_isolation == "auto" else {"sim_isolation": args.soak_isolation}
+    result = soak(
+        args.soak_task,
+        args.soak_steps,
+        progress=lambda s: console.print(format_sample(s)),
+        **kwargs,
+    )
+    console.print(summary(result))
+    if args.json:
+        Path(args.json).write_text(json.dumps(result.as_dict(), indent=1))
+        console.print(f"wrote {args.json}")
+    return 0 if result.error is None else 1
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
+    if args.soak:
+        return _cmd_soak(args)
     from sumo_rl_drive.bench import bench_against_peer, bench_reset_options, bench_sim
     from sumo_rl_drive.sim import TrafficConfig
 
@@ -443,6 +463,19 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--density", type=float, default=2.0, help="traffic [veh/km/lane]")
     bench.add_argument("--json", help="also write the results to this JSON file")
+    bench.add_argument(
+        "--soak",
+        action="store_true",
+        help="instead: a long run of one task with resets, reporting memory growth",
+    )
+    bench.add_argument("--soak-task", default="AdaptiveCombinedControlPixels-v0")
+    bench.add_argument("--soak-steps", type=int, default=1_000_000)
+    bench.add_argument(
+        "--soak-isolation",
+        choices=("auto", "process", "inprocess"),
+        default="auto",
+        help="where the soak run's SUMO runs (the env's sim_isolation)",
+    )
     bench.add_argument(
         "--reset-options", action="store_true", help="also compare the reset mechanisms"
     )
