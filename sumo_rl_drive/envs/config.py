@@ -2,17 +2,36 @@
 
 from __future__ import annotations
 
+import difflib
 import math
+from collections.abc import Mapping
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from sumo_rl_drive.envs.observations import VECTORS
+from sumo_rl_drive.envs.rewards import REWARDS
 from sumo_rl_drive.render.view import DEFAULT_VIEW, ViewConfig
 from sumo_rl_drive.sim.config import FrontVehicleConfig, ObstacleConfig, TrafficConfig
 
 
 class _Frozen(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+# rewards that read the target velocity (a task with one needs target_speed or navigation)
+TARGET_SPEED_REWARDS = frozenset(
+    {"cruise_control", "adaptive_cruise_control", "combined_control", "adaptive_combined_control"}
+)
+
+
+def _known(kind: str, value: str, known: Mapping[str, object]) -> str:
+    """``value`` if it is a key of ``known``; else an error naming the close matches."""
+    if value not in known:
+        close = difflib.get_close_matches(value, list(known), n=3)
+        hint = f"; did you mean {', '.join(map(repr, close))}?" if close else ""
+        raise ValueError(f"unknown {kind} {value!r}{hint} (known: {', '.join(known)})")
+    return value
 
 
 def _check_range(name: str, lo: float, hi: float) -> None:
@@ -59,7 +78,7 @@ class ThrottleSchedule(_Frozen):
     def _ok(self) -> ThrottleSchedule:
         _check_range("range", *self.range)
         _check_range("interval", *self.interval)
-        if not self.range[0] >= -1.0 and self.range[1] <= 1.0:
+        if not (self.range[0] >= -1.0 and self.range[1] <= 1.0):
             raise ValueError(f"range must lie in [-1, 1], got {self.range}")
         if self.interval[0] < 1:
             raise ValueError("interval must be at least 1 step")
@@ -150,8 +169,34 @@ class TaskConfig(_Frozen):
         """
         return self.traffic.empty and not self.front_vehicle.active and not self.obstacles.active
 
+    @field_validator("observation")
+    @classmethod
+    def _known_observation(cls, value: str) -> str:
+        return _known("observation", value, VECTORS)
+
+    @field_validator("reward")
+    @classmethod
+    def _known_reward(cls, value: str) -> str:
+        return _known("reward", value, REWARDS)
+
     @model_validator(mode="after")
     def _ok(self) -> TaskConfig:
+        features = VECTORS[self.observation]
+        if self.target_speed is None and self.navigation is None:
+            if self.reward in TARGET_SPEED_REWARDS:
+                raise ValueError(
+                    f"reward {self.reward!r} needs a target velocity: add target_speed "
+                    "(or navigation)"
+                )
+            if "target_velocity" in features:
+                raise ValueError(
+                    f"observation {self.observation!r} holds the target velocity: add "
+                    "target_speed (or navigation)"
+                )
+        if self.navigation is None and {"instruction", "distance_to_target"} & set(features):
+            raise ValueError(
+                f"observation {self.observation!r} holds navigation features: add navigation"
+            )
         if self.throttle is not None and "throttle" in self.controls:
             raise ValueError("a throttle schedule only applies when the agent does not control it")
         if self.target_speed is not None and self.navigation is not None:

@@ -105,7 +105,9 @@ class DrivingEnv(gym.Env[Any, Any]):
         self.reward_fn = REWARDS[config.reward]
         self.observation_space = self.observation_builder.space()
         self.action_space = self.action_spec.space()
-        self.spawns = resolve_spawns(self.road, config.spawn, f"network {self.net_path.name}")
+        self.spawns = resolve_spawns(
+            self.road, config.spawn, f"network {self.net_path.name}", derive=network is not None
+        )
         self.ego = EgoVehicle(EGO, self.road)
         self.session: SumoSession | None = None
         self.state: DrivingState | None = None

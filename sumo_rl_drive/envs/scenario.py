@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 
@@ -10,11 +11,16 @@ from pydantic import ValidationError
 
 from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.spawn import SpawnError, resolve_spawns
 from sumo_rl_drive.errors import SumoRlDriveError
+from sumo_rl_drive.road.sumo_map import SumoRoadMap
+from sumo_rl_drive.sim.errors import NetworkFileError, UnknownIdError
+from sumo_rl_drive.sim.netfile import resolve_network
 
 
 class ScenarioError(SumoRlDriveError, ValueError):
-    """A scenario file that is missing, not YAML, or not a valid task."""
+    """A scenario file that is missing, not YAML text, or not a valid task (the file, each
+    offending key and why)."""
 
 
 def scenarios_dir() -> Path:
@@ -30,24 +36,88 @@ def scenario_path(task: str) -> Path:
     return scenarios_dir() / f"{task.split('/')[-1]}.yaml"
 
 
-def load_scenario(path: str | os.PathLike[str]) -> TaskConfig:
+def load_scenario(path: str | os.PathLike[str], check_network: bool = True) -> TaskConfig:
     """Load and validate a scenario file.
+
+    Checked here, each with the file, the key and the reason: the file is YAML text with no
+    key twice; every key known, every value of its type and range, and finite (only
+    ``max_offset`` may be ``.inf``); the observation and reward names known, and what they
+    read present (a target velocity, navigation). With ``check_network`` (the default; off
+    when a ``network=`` replaces the scenario's own) also: the network is a readable SUMO
+    network, the spawn lane is one of its lanes (a misspelled one is refused with the
+    nearest names), and the spawn points the task needs exist on it.
 
     Raises:
         ScenarioError: naming the file, and for invalid content each offending key and why.
     """
     p = Path(path)
     data = read_mapping(p, ScenarioError, "scenario", "settings")
+    problems = [f"  {key}: {reason}" for key, reason in _non_finite(data)]
+    if problems:
+        raise ScenarioError(f"{p}: invalid scenario:\n" + "\n".join(problems))
     try:
-        return TaskConfig.model_validate(data)
+        config = TaskConfig.model_validate(data)
     except ValidationError as exc:
-        problems = []
         for err in exc.errors():
             key = ".".join(str(k) for k in err["loc"]) or "(top level)"
-            reason = err["msg"]
+            reason = err["msg"].removeprefix("Value error, ")
             if err["type"] == "extra_forbidden":
                 reason = "unknown key"
-            elif "input" in err and err["type"] != "missing":
-                reason = f"{reason} (got {err['input']!r})"
+            elif err["type"] != "missing" and not isinstance(err.get("input", {}), dict):
+                reason = f"{reason} (got {_short(err['input'])})"
             problems.append(f"  {key}: {reason}")
         raise ScenarioError(f"{p}: invalid scenario:\n" + "\n".join(problems)) from None
+    if check_network:
+        _check_network(config, p)
+    return config
+
+
+FINITE_EXEMPT = frozenset({"max_offset"})  # keys that may be .inf ("none")
+
+
+def _non_finite(data: object, key: str = "") -> list[tuple[str, str]]:
+    """(key, reason) for every NaN or infinite number in the raw YAML data."""
+    found: list[tuple[str, str]] = []
+    if isinstance(data, dict):
+        for k, v in data.items():
+            found += _non_finite(v, f"{key}.{k}" if key else str(k))
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            found += _non_finite(v, f"{key}.{i}")
+    elif (
+        isinstance(data, float)
+        and not math.isfinite(data)
+        and not (key in FINITE_EXEMPT and data == math.inf)
+    ):
+        exempt = ", ".join(sorted(FINITE_EXEMPT))
+        found.append((key, f"must be a finite number, got {data} (only {exempt} may be .inf)"))
+    return found
+
+
+def _short(value: object) -> str:
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _check_network(config: TaskConfig, path: Path) -> None:
+    """The scenario's network, spawn lane and spawn points (see :func:`load_scenario`)."""
+
+    def refuse(key: str, reason: str) -> ScenarioError:
+        return ScenarioError(f"{path}: invalid scenario:\n  {key}: {reason}")
+
+    try:
+        net = resolve_network(config.network)
+        road = SumoRoadMap.from_network(net)
+    except NetworkFileError as exc:
+        raise refuse("network", str(exc)) from None
+    lane = config.spawn.lane
+    if lane is not None:
+        known = [k for k, v in road.lanes.items() if not v.internal]
+        if lane not in road.lanes:
+            raise refuse("spawn.lane", str(UnknownIdError("lane", lane, known, net.name)))
+        if road.lane(lane).internal:
+            raise refuse("spawn.lane", f"{lane!r} is a junction lane; start on a road's lane")
+    try:
+        resolve_spawns(road, config.spawn, f"network {net.name}", derive=False)
+    except SpawnError as exc:
+        raise refuse("spawn", str(exc)) from None

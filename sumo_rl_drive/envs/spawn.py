@@ -9,6 +9,7 @@ import math
 from sumo_rl_drive.envs.config import SpawnConfig
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.road.base import RoadMap
+from sumo_rl_drive.sim.errors import UnknownIdError
 
 MAX_ROAD = 20_000.0  # longest road walked to find a lap [m]
 STRAIGHT_TOLERANCE = math.radians(3.0)  # a road counts as straight within this heading [rad]
@@ -114,8 +115,16 @@ def derive_lane(road: RoadMap, config: SpawnConfig, where: str) -> str:
     return best
 
 
-def resolve_spawns(road: RoadMap, config: SpawnConfig, where: str) -> list[tuple[str, float]]:
-    """The spawn points of ``config`` on ``road`` (``where`` names the network in errors)."""
+def resolve_spawns(
+    road: RoadMap, config: SpawnConfig, where: str, derive: bool = True
+) -> list[tuple[str, float]]:
+    """The spawn points of ``config`` on ``road`` (``where`` names the network in errors).
+
+    Without ``config.lane`` a lane is derived from the network. A ``config.lane`` the network
+    does not have is derived too when ``derive`` (another network replaces the scenario's);
+    otherwise it is refused with the nearest lane ids (a misspelled lane must not move the
+    spawn to another road).
+    """
     if config.mode == "anywhere":
         lanes = [
             k
@@ -129,6 +138,9 @@ def resolve_spawns(road: RoadMap, config: SpawnConfig, where: str) -> list[tuple
             )
         return [(k, config.offset) for k in lanes]
     lane = config.lane
+    if lane is not None and lane not in road.lanes and not derive:
+        known = [k for k, v in road.lanes.items() if not v.internal]
+        raise SpawnError(str(UnknownIdError("spawn lane", lane, known, where)))
     if lane is None or lane not in road.lanes:
         lane = derive_lane(road, config, where)
     if config.mode == "road_start":

@@ -42,5 +42,6 @@ class TaskEnv(DrivingEnv):
         if unexpected:
             raise TypeError(f"{self.TASK}: unexpected arguments {sorted(unexpected)}")
         if config is None:
-            config = load_scenario(scenario if scenario is not None else scenario_path(self.TASK))
+            path = scenario if scenario is not None else scenario_path(self.TASK)
+            config = load_scenario(path, check_network=network is None)
         super().__init__(config, action_type, render_mode, network, sim_isolation, sim_timeout)

@@ -38,7 +38,8 @@ FEATURES_EXTRACTORS: dict[str, type[BaseFeaturesExtractor]] = {
 
 
 class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    # no NaN or infinite numbers: each would load and then break training
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
 
 class ExtractorKwargs(_Frozen):
@@ -300,8 +301,18 @@ class DQNConfig(_ValueBasedConfig):
         default=0.05, ge=0.0, le=1.0, description="ε after the linear decay"
     )
     max_grad_norm: PositiveFloat | None = Field(
-        default=10.0, description="gradient-norm clipping threshold (none: no clipping)"
+        default=10.0,
+        description="gradient-norm clipping threshold (DQN and Double DQN always clip: no none)",
     )
+
+    @field_validator("max_grad_norm")
+    @classmethod
+    def _check_clipping(cls, value: float | None) -> float | None:
+        if value is None:  # SB3's DQN clips unconditionally: None fails at the first update
+            raise ValueError(
+                "DQN and Double DQN always clip gradients: give a positive number (default 10)"
+            )
+        return value
 
 
 class _QuantileConfig(_ValueBasedConfig):

@@ -185,7 +185,7 @@ def test_scenario_bad_value(tmp_path: Path) -> None:
     with pytest.raises(ScenarioError, match=r"spawn.count: Input should be greater than or equal"):
         load_scenario(_write(tmp_path, text))
     text = scenario_path("CruiseControl-v0").read_text().replace("[20.0, 130.0]", "[90.0, 20.0]")
-    with pytest.raises(ScenarioError, match="target_speed: Value error, range: low"):
+    with pytest.raises(ScenarioError, match="target_speed: range: low"):
         load_scenario(_write(tmp_path, text))
 
 

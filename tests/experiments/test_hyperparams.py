@@ -380,6 +380,10 @@ def test_missing_file_names_the_path(tmp_path: Path) -> None:
         (GOOD_DQN + "tau: 0\n", "tau", "greater than 0"),
         (GOOD_DQN + "batch_size: -32\n", "batch_size", "greater than 0"),
         (GOOD_DQN + "gradient_steps: 0\n", "gradient_steps", "-1 or at least 1"),
+        # formerly loaded, then failed at the first gradient step (SB3's DQN always clips)
+        (GOOD_DQN + "max_grad_norm: null\n", "max_grad_norm", "always clip gradients"),
+        (GOOD_DQN + "learning_rate: .inf\n", "learning_rate", "finite number"),
+        (GOOD_DQN + "gamma: .nan\n", "gamma", "finite number"),
         (GOOD_DQN + "buffer_size: lots\n", "buffer_size", "valid integer"),
         (GOOD_DQN.replace("[64, 64]", "[64, 0]"), "policy_kwargs.net_arch.1", "greater than 0"),
         (GOOD_DQN.replace("[64, 64]", "[]"), "policy_kwargs.net_arch", "at least 1 item"),
@@ -422,6 +426,8 @@ def test_bad_values_name_file_key_and_reason(
         ("ddpg", "action_noise: {sigma: -0.1}\n", "action_noise.sigma", "greater than 0"),
         ("ddpg", "action_noise: {type: ou, sigma: 0.1}\n", "action_noise.type", "'normal'"),
         ("iqn", "n_action_quantiles: 0\n", "n_action_quantiles", "greater than 0"),
+        ("double_dqn", "max_grad_norm: null\n", "max_grad_norm", "always clip gradients"),
+        ("sac", "learning_rate: .inf\n", "learning_rate", "finite number"),
     ],
 )
 def test_bad_values_of_other_algorithms(
@@ -433,6 +439,23 @@ def test_bad_values_of_other_algorithms(
     message = str(info.value)
     assert message.startswith(f"{path}: invalid ")
     assert f"  {key}: " in message and reason in message
+
+
+def test_no_clipping_where_the_algorithm_allows_it(tmp_path: Path) -> None:
+    for algo in ("qrdqn", "iqn"):  # sb3-contrib's QR-DQN and our IQN skip clipping on None
+        text = GOOD_DQN + "max_grad_norm: null\n"
+        _write(tmp_path, text, algo=algo)
+        assert load_hyperparameters("CruiseControl-v0", algo, root=tmp_path).max_grad_norm is None
+
+
+def test_binary_file_and_repeated_key(tmp_path: Path) -> None:
+    path = _write(tmp_path, "")
+    path.write_bytes(b"\x00\xff\xfe binary")
+    with pytest.raises(HyperparameterError, match=f"{path}: not a text file"):
+        load_hyperparameters("CruiseControl-v0", "dqn", root=tmp_path)
+    _write(tmp_path, GOOD_DQN + "gamma: 0.9\ngamma: 0.8\n")
+    with pytest.raises(HyperparameterError, match="key 'gamma' appears twice"):
+        load_hyperparameters("CruiseControl-v0", "dqn", root=tmp_path)
 
 
 def test_not_yaml_and_not_a_mapping(tmp_path: Path) -> None:
