@@ -114,6 +114,7 @@ class DrivingEnv(gym.Env[Any, Any]):
         self._no_episode = "reset() was never called"  # why there is no episode (state None)
         self._ended: str | None = None  # "terminated" / "truncated": the episode is over
         self._last_obs: Any = None
+        self._restarts_at_reset = 0  # the session's worker restarts when the episode began
         self.navigator: Navigator | None = None
         self._steps = 0
         self._controls = Controls()
@@ -138,7 +139,10 @@ class DrivingEnv(gym.Env[Any, Any]):
         super().reset(seed=seed)
         episode_seed = int(self.np_random.integers(2**31 - 1))
         seeds = EpisodeSeeds(episode_seed)
-        engine = self._session().engine
+        session = self._session()
+        session.end_episode()
+        self._restarts_at_reset = session.restarts
+        engine = session.engine
         rng = seeds.rng("env.spawn")
         index = int(rng.integers(len(self.spawns)))
         if options and "spawn" in options:
@@ -399,5 +403,5 @@ class DrivingEnv(gym.Env[Any, Any]):
             "is_success": s.success,
             "throttle": s.controls.throttle,
             "steer": s.controls.steer,
-            "sim_restarts": self.session.episode_restarts if self.session else 0,
+            "sim_restarts": self.session.restarts - self._restarts_at_reset if self.session else 0,
         }

@@ -37,11 +37,12 @@ LOAD_MARGIN = 5.0
 
 @dataclass(frozen=True)
 class Entry:
-    """One journalled command: its name, arguments, and the type of the exception it raised
-    (None when it returned)."""
+    """One journalled command: its name, arguments, the digest of the worker's answer and
+    the type of the exception it raised (None when it returned)."""
 
     name: str
     args: tuple[Any, ...]
+    digest: bytes
     raised: type[BaseException] | None = None
 
 
@@ -49,8 +50,9 @@ class Journal:
     """The commands that determine the simulation's state since the episode began.
 
     ``settings`` holds the latest of each setting command (kept over a bare ``reset``),
-    ``entries`` the episode's commands in order; ``check`` is the position and result of the
-    last entry that returned a value (what a replay must reproduce).
+    ``entries`` the episode's commands in order, each with the digest of its answer (a replay
+    must reproduce every one); ``check`` is the position and result of the last entry that
+    returned a value (compared in full).
     """
 
     def __init__(self) -> None:
@@ -151,6 +153,12 @@ class RecoveringEngine(WorkerProxy):
     def close_worker(self) -> None:
         self.worker.close()
 
+    def end_episode(self) -> None:
+        """The episode is over: until the next episode starts, a lost worker is replaced
+        without replaying it (queries such as ``route`` do not depend on it)."""
+        self.journal.new_episode("begin_episode")
+        self.lost = None
+
     # ------------------------------------------------------------------ commands
     def _send(self, name: str, args: tuple[Any, ...]) -> Any:
         journalled = name not in QUERIES
@@ -175,10 +183,10 @@ class RecoveringEngine(WorkerProxy):
                 continue
             except BaseException as exc:
                 if journalled:
-                    self.journal.record(Entry(name, args, type(exc)))
+                    self.journal.record(Entry(name, args, self.worker.last_digest, type(exc)))
                 raise
             if journalled:
-                self.journal.record(Entry(name, args), result)
+                self.journal.record(Entry(name, args, self.worker.last_digest), result)
             return result
         self.lost = f"the worker was lost at every try of {name!r}: {cause}"
         raise RecoveryError(self.lost)
@@ -188,6 +196,9 @@ class RecoveringEngine(WorkerProxy):
         replay does not reproduce what was reported or no worker starts."""
         self.worker.kill()
         self.worker.close()
+        if self.config.max_restarts == 0:
+            self.lost = f"{cause}; recovery is off (max_restarts 0)"
+            raise RecoveryError(self.lost)
         for _ in range(self.config.max_restarts):
             self.restarts += 1
             self.episode_restarts += 1
@@ -223,8 +234,11 @@ class RecoveringEngine(WorkerProxy):
                 if entry.raised is not type(exc):
                     return f"{entry.name!r} raised {type(exc).__name__} on replay: {exc}"
                 continue
+            where = f"{entry.name!r} (command {i - offset + 1} of the episode)"
             if entry.raised is not None:
-                return f"{entry.name!r} raised {entry.raised.__name__} first, not on replay"
+                return f"{where} raised {entry.raised.__name__} first, not on replay"
             if check is not None and i - offset == check[0] and not same_result(result, check[1]):
-                return f"the result of {entry.name!r} (command {check[0] + 1} of the episode)"
+                return f"the result of {where}"
+            if self.worker.last_digest != entry.digest:
+                return f"the answer to {where}"
         return None

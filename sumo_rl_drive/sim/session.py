@@ -170,6 +170,12 @@ class SumoSession:
             )
         raise SumoSessionError("the SUMO session is not started (or already closed)")
 
+    def end_episode(self) -> None:
+        """Say that the episode is over (an env's reset does, before it plans the next one):
+        a worker lost before the next episode starts is then replaced without a replay."""
+        if self._remote is not None:
+            self._remote.end_episode()
+
     def reset(self, seed: int | None = None) -> int:
         """Start a new empty episode: clean simulation state, everything seeded from ``seed``;
         returns the seed used."""

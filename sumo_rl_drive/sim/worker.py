@@ -17,7 +17,9 @@ one-liner can each make several envs.
 
 from __future__ import annotations
 
+import hashlib
 import os
+import pickle
 import signal
 import socket
 import subprocess
@@ -98,6 +100,7 @@ class EngineWorker:
         finally:
             os.close(fd)
         self.closed = False
+        self.last_digest = b""
 
     @property
     def pid(self) -> int:
@@ -115,6 +118,9 @@ class EngineWorker:
     def request(self, name: str, args: tuple[Any, ...], timeout: float) -> Any:
         """Run command ``name`` in the worker; its result, or its exception re-raised.
 
+        ``last_digest`` is then a digest of the answer as it came over the socket (a replay
+        compares them).
+
         Raises:
             WorkerLostError: the worker died, or did not answer within ``timeout`` [s] (it is
                 then killed).
@@ -128,12 +134,14 @@ class EngineWorker:
                 raise WorkerLostError(
                     f"the simulation worker did not answer {name!r} within {timeout:g} s"
                 )
-            status, payload = self._conn.recv()
+            raw = self._conn.recv_bytes()
         except (EOFError, OSError) as exc:
             self.closed = True
             raise WorkerLostError(
                 f"the simulation worker died during {name!r} ({self._death()})"
             ) from exc
+        self.last_digest = hashlib.blake2b(raw, digest_size=16).digest()
+        status, payload = pickle.loads(raw)
         if status == "ok":
             return payload
         error, tb = payload
