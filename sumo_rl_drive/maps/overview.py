@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 from sumo_rl_drive.road.polyline import dash_segments, offset_polyline
-from sumo_rl_drive.sim.netfile import resolve_network
+from sumo_rl_drive.road.sumo_map import SumoRoadMap
+from sumo_rl_drive.sim.netfile import read_sumolib_net, resolve_network
 
 ROAD = "#4a4a4a"
 JUNCTION = "#5a5a5a"
@@ -50,11 +51,11 @@ def render_overview(
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import sumolib
     from matplotlib.patches import Polygon
 
     path = resolve_network(network)
-    net = sumolib.net.readNet(str(path), withInternal=True)
+    SumoRoadMap.from_network(path)  # a broken file: NetworkFileError with SUMO's reason
+    net = read_sumolib_net(path)
     xmin, ymin, xmax, ymax = bbox or net.getBoundary()
     span = max(xmax - xmin, ymax - ymin)
     fig, ax = plt.subplots(figsize=(10, 10 * max(0.35, (ymax - ymin) / max(xmax - xmin, 1))))

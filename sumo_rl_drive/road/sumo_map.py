@@ -22,7 +22,12 @@ from numpy.typing import NDArray
 
 from sumo_rl_drive.jit import njit
 from sumo_rl_drive.road.base import FloatArray, Lane, LanePose, RoadMap
-from sumo_rl_drive.sim.netfile import resolve_network
+from sumo_rl_drive.sim.netfile import (
+    READ_ERRORS,
+    NetworkFileError,
+    resolve_network,
+    unreadable_network,
+)
 
 CELL = 10.0  # grid cell size [m]
 REACH = 8.0  # a segment is indexed in every cell within this distance [m]
@@ -88,7 +93,12 @@ class SumoRoadMap(RoadMap):
     def from_network(cls, network: str | os.PathLike[str]) -> SumoRoadMap:
         """Read a SUMO network (bundled map name or path); cached per resolved file."""
         path = resolve_network(network)
-        return _cached(str(path), path.stat().st_mtime_ns)
+        try:
+            return _cached(str(path), path.stat().st_mtime_ns)
+        except NetworkFileError:
+            raise
+        except READ_ERRORS as exc:  # a broken file: SUMO's own reason where it has one
+            raise unreadable_network(path, exc) from exc
 
     @classmethod
     def read(cls, path: Path) -> SumoRoadMap:
@@ -163,6 +173,8 @@ class SumoRoadMap(RoadMap):
                 next_straight=nxt if isinstance(nxt, str) and nxt in raw else None,
                 prev_straight=prev_straight.get(lid),
             )
+        if not lanes:
+            raise NetworkFileError(f"{path}: the network has no lanes (no edges to drive on)")
         junctions = [
             np.asarray(node.getShape(), dtype=np.float64)[:, :2]
             for node in net.getNodes()

@@ -22,7 +22,7 @@ from sumo_rl_drive.sim.egos import EGO_TYPE, EgoMove, EgoReport, EgoStep, StepRe
 from sumo_rl_drive.sim.errors import SumoSessionError, UnknownIdError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
-from sumo_rl_drive.sim.netfile import check_network_file
+from sumo_rl_drive.sim.netfile import check_network_file, sumo_complaint
 from sumo_rl_drive.sim.obstacles import Obstacles
 from sumo_rl_drive.sim.protocol import EpisodeSpec
 from sumo_rl_drive.sim.routing import Route, Router
@@ -139,8 +139,9 @@ class SumoEngine:
         self.seeds = EpisodeSeeds(seed)
         try:
             self.api.start(["sumo", *sumo_args(config, self.seeds.sumo_seed)])
-        except self.api.TraCIException as exc:  # pragma: no cover - message depends on SUMO
-            raise SumoSessionError(f"SUMO could not load {config.network}: {exc}") from exc
+        except self.api.TraCIException as exc:  # libsumo says "Process Error": ask sumo why
+            why = sumo_complaint(sumo_args(config, self.seeds.sumo_seed)) or exc
+            raise SumoSessionError(f"SUMO could not load {config.network}: {why}") from exc
         topology = Topology.read(self.api)
         if not topology.edges:
             self.close()

@@ -4,8 +4,13 @@ from __future__ import annotations
 
 import gzip
 import os
-import re
+import subprocess
+import xml.sax
+import zlib
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
+from xml.etree import ElementTree
 
 from sumo_rl_drive.errors import SumoRlDriveError
 
@@ -43,11 +48,13 @@ def resolve_network(name_or_path: str | os.PathLike[str]) -> Path:
     return path.resolve()
 
 
-_NET_ROOT = re.compile(rb"<net[\s>]")
-
-
 def check_network_file(path: Path) -> None:
-    """Raise :class:`NetworkFileError` unless ``path`` is a readable SUMO network file."""
+    """Raise :class:`NetworkFileError` unless ``path`` is a readable SUMO network file.
+
+    The file (gzip-compressed when it ends in ``.gz``) must be XML whose first element is
+    ``<net>``, however long the comments before it; the message says which file and what is
+    wrong (not found, not a file, a truncated or corrupt gzip, not XML, another root element).
+    """
     if not path.exists():
         hint = ""
         if os.fspath(path) and "/" not in os.fspath(path) and not path.suffix:
@@ -55,17 +62,92 @@ def check_network_file(path: Path) -> None:
         raise NetworkFileError(f"network file not found: {path}{hint}")
     if not path.is_file():
         raise NetworkFileError(f"network path is not a file: {path}")
+    root = _first_element(path)
+    if root != "net":
+        raise NetworkFileError(
+            f"{path} is not a SUMO network: expected a <net> root element, found <{root}>. "
+            "Build one with netconvert (see networks/README.md)."
+        )
+
+
+def _first_element(path: Path) -> str:
+    """The tag of the file's first XML element (streamed: only the head is read)."""
     try:
         opener = gzip.open if path.suffix == ".gz" else open
         with opener(path, "rb") as fh:
-            head = fh.read(8192)
-    except (OSError, EOFError) as exc:
-        raise NetworkFileError(f"cannot read network file {path}: {exc}") from exc
-    # Skip the XML declaration and comments; the first element must be <net>.
-    stripped = re.sub(rb"<\?.*?\?>|<!--.*?-->", b"", head, flags=re.S).lstrip()
-    if not _NET_ROOT.match(stripped):
-        first = stripped[:60].decode("utf-8", "replace")
-        raise NetworkFileError(
-            f"{path} is not a SUMO network: expected a <net> root element, found {first!r}. "
-            "Build one with netconvert (see networks/README.md)."
-        )
+            for _, element in ElementTree.iterparse(fh, events=("start",)):
+                return str(element.tag)
+    except (EOFError, OSError, zlib.error) as exc:
+        raise NetworkFileError(f"cannot read network file {path}: {_reason(exc)}") from None
+    except ElementTree.ParseError as exc:
+        raise NetworkFileError(f"{path} is not a SUMO network: not XML ({exc})") from None
+    raise NetworkFileError(f"{path} is not a SUMO network: no XML element in it")
+
+
+def _reason(exc: BaseException) -> str:
+    if isinstance(exc, EOFError):
+        return f"the file ends early (truncated?): {exc}"
+    if isinstance(exc, gzip.BadGzipFile | zlib.error):
+        return f"not a valid gzip file: {exc}"
+    return str(exc)
+
+
+MAX_SUMO_ERRORS = 3  # SUMO's first complaints quoted in a message
+
+
+def sumo_complaint(args: Sequence[str], timeout: float = 120.0) -> str | None:
+    """What SUMO itself says when it loads with ``args`` (its command line without the binary,
+    e.g. ``["-n", "x.net.xml"]``): its first error lines, or None when it loads fine.
+
+    libsumo writes SUMO's reasons to stderr only and raises "Process Error"; running the
+    ``sumo`` binary on the same input captures them for the message.
+    """
+    from sumo_rl_drive.sim.sumo_home import sumo_binary
+
+    extra = [] if "--no-step-log" in args else ["--no-step-log", "true"]
+    extra += [] if "--end" in args else ["--end", "0"]
+    try:
+        done = subprocess.run(
+            [str(sumo_binary("sumo")), *args, *extra],
+            capture_output=True, text=True, timeout=timeout, check=False,
+        )  # fmt: skip
+    except (OSError, subprocess.TimeoutExpired) as exc:  # pragma: no cover - environment
+        return f"(sumo could not be run to ask why: {exc})"
+    errors = [
+        line.strip().removeprefix("Error: ")
+        for line in (done.stderr + done.stdout).splitlines()
+        if line.startswith("Error:")
+    ]
+    if not errors:
+        return None if done.returncode == 0 else f"sumo exited with code {done.returncode}"
+    more = len(errors) - MAX_SUMO_ERRORS
+    return "; ".join(errors[:MAX_SUMO_ERRORS]) + (f" (+{more} more)" if more > 0 else "")
+
+
+# what sumolib raises on a broken network file (truncated, unknown ids, bad numbers)
+READ_ERRORS: tuple[type[BaseException], ...] = (
+    EOFError, OSError, ValueError, TypeError, KeyError, IndexError, AttributeError,
+    zlib.error, xml.sax.SAXException,
+)  # fmt: skip
+
+
+def read_sumolib_net(path: Path, with_internal: bool = True) -> Any:
+    """sumolib's ``Net`` of a network file checked by :func:`resolve_network`.
+
+    Raises:
+        NetworkFileError: the file cannot be read (SUMO's own reason where it has one).
+    """
+    import sumolib
+
+    try:
+        return sumolib.net.readNet(str(path), withInternal=with_internal)
+    except READ_ERRORS as exc:
+        raise unreadable_network(path, exc) from exc
+
+
+def unreadable_network(path: Path, exc: BaseException) -> NetworkFileError:
+    """The error for a network file that passed :func:`check_network_file` but cannot be read:
+    SUMO's own reason when SUMO refuses it too, else what went wrong in reading it."""
+    said = sumo_complaint(["-n", str(path)])
+    reason = f"SUMO says: {said}" if said else f"{type(exc).__name__}: {exc}"
+    return NetworkFileError(f"{path}: not a usable SUMO network: {reason}")
