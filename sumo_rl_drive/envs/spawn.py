@@ -1,15 +1,22 @@
 """Spawn points: spread along a road, at a road's start, or anywhere; derived from any network
-when the scenario's lane is not in it."""
+when the scenario's lane is not in it.
+
+Spawn points lie on lanes the ego's vehicle class may use (the road map holds no others) and
+never inside a junction; ``anywhere`` spawns (navigation) also keep off dead ends and roads a
+car could not come back to (:func:`through_roads`).
+"""
 
 from __future__ import annotations
 
 import itertools
 import math
+from collections import Counter
 
 from sumo_rl_drive.envs.config import SpawnConfig
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.road.base import RoadMap
 from sumo_rl_drive.sim.errors import UnknownIdError
+from sumo_rl_drive.sim.topology import strongly_connected
 
 MAX_ROAD = 20_000.0  # longest road walked to find a lap [m]
 STRAIGHT_TOLERANCE = math.radians(3.0)  # a road counts as straight within this heading [rad]
@@ -91,6 +98,36 @@ def _normal_lanes(road: RoadMap) -> list[str]:
     return sorted(k for k, v in road.lanes.items() if not v.internal)
 
 
+def through_roads(road: RoadMap) -> set[str]:
+    """Roads a car can leave and come back to without turning round: those of a strongly
+    connected part (more than one road) of the road graph without U-turns.
+
+    Dead ends (and the street leading into one), one-way spurs and roads only leading in or
+    out are left out; the road map holds only lanes a car may use, so footways, cycleways and
+    rail never link roads.
+    """
+    graph: dict[str, set[str]] = {}
+    for lane in road.lanes.values():
+        if lane.internal:
+            continue
+        out = graph.setdefault(lane.road, set())
+        todo = [k for k in lane.successors if k not in lane.turnarounds]
+        seen: set[str] = set()
+        while todo:  # through the junction's internal lanes to the next road
+            k = todo.pop()
+            if k in seen:
+                continue
+            seen.add(k)
+            nxt = road.lane(k)
+            if nxt.internal:
+                todo.extend(nxt.successors)
+            elif nxt.road != lane.road:
+                out.add(nxt.road)
+    component = strongly_connected({k: tuple(sorted(v)) for k, v in graph.items()})
+    sizes = Counter(component.values())
+    return {k for k, c in component.items() if sizes[c] > 1}
+
+
 def _rank(road: RoadMap, lane_id: str) -> tuple[int, str]:
     # middle lanes first (index 1), then by id, for a deterministic choice among equals
     return (abs(road.lane(lane_id).index - 1), lane_id)
@@ -126,15 +163,18 @@ def resolve_spawns(
     spawn to another road).
     """
     if config.mode == "anywhere":
+        through = through_roads(road)
         lanes = [
             k
             for k in _normal_lanes(road)
             if road.lane(k).length >= max(config.min_length, config.offset + 10.0)
+            and road.lane(k).road in through
         ]
         if not lanes:
             raise SpawnError(
                 f"{where}: no lane is at least {max(config.min_length, config.offset + 10):.0f} m"
-                " long to start on"
+                " long to start on, on a road a car can drive on from and come back to (not a"
+                " dead end, footway, cycleway or rail)"
             )
         return [(k, config.offset) for k in lanes]
     lane = config.lane

@@ -56,6 +56,7 @@ class Lane:
         predecessors: lanes leading onto this one.
         next_straight: the successor a lane-following driver takes, or None at a road end.
         prev_straight: the predecessor such a driver came from, or None.
+        turnarounds: the successors that turn back onto the opposite direction (U-turns).
     """
 
     id: str
@@ -72,6 +73,7 @@ class Lane:
     predecessors: tuple[str, ...]
     next_straight: str | None
     prev_straight: str | None
+    turnarounds: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

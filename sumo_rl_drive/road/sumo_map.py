@@ -4,6 +4,11 @@ Read with sumolib (pure Python, no simulation needed, so any process can build i
 indexed for fast queries: every lane-centre segment of every lane (junction lanes included) is
 stored in flat numpy arrays and bucketed in a uniform grid, so a query projects a point onto the
 few segments of one grid cell at once (no Python loop over lanes).
+
+The map is the ego's: it holds the lanes SUMO lets the ego's vehicle class (``passenger``,
+``sim/permissions.py``) use, and the connections between them. Sidewalks, cycle lanes, rail
+and bus lanes are not road to it (a car on them is off the road), nor is a junction that joins
+only such lanes.
 """
 
 from __future__ import annotations
@@ -11,7 +16,7 @@ from __future__ import annotations
 import math
 import os
 from bisect import bisect_right
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -28,6 +33,7 @@ from sumo_rl_drive.sim.netfile import (
     resolve_network,
     unreadable_network,
 )
+from sumo_rl_drive.sim.permissions import EGO_VCLASS
 
 CELL = 10.0  # grid cell size [m]
 REACH = 8.0  # a segment is indexed in every cell within this distance [m]
@@ -41,6 +47,18 @@ PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than
 
 
 _TWO_PI = 2 * math.pi
+
+
+def _usable(lane: object) -> str | None:
+    """A sumolib lane's id where the ego's vehicle class may use it, else None."""
+    return str(lane.getID()) if lane.allows(EGO_VCLASS) else None  # type: ignore[attr-defined]
+
+
+def _serves_cars(node: object, lanes: Mapping[str, Lane]) -> bool:
+    """Whether a sumolib node joins an edge with a lane the ego may use (not only footways,
+    cycleways or rail)."""
+    edges = [*node.getIncoming(), *node.getOutgoing()]  # type: ignore[attr-defined]
+    return any(lane.getID() in lanes for e in edges for lane in e.getLanes())
 
 
 @dataclass(frozen=True)
@@ -114,17 +132,26 @@ class SumoRoadMap(RoadMap):
             markings = str(edge.getParam("markings", "")).lower() not in UNMARKED
             edge_lanes = edge.getLanes()
             for lane in edge_lanes:
+                if not lane.allows(EGO_VCLASS):
+                    continue  # a sidewalk, cycle lane, track, bus lane: not for the ego
                 shape = np.asarray(lane.getShape3D(), dtype=np.float64)
                 if shape.shape[1] == 2:
                     shape = np.column_stack([shape, np.zeros(len(shape))])
                 if len(shape) < 2:
                     continue
                 succ: list[str] = []
+                turns: list[str] = []
                 straight: tuple[tuple[int, int], str] | None = None
                 for conn in lane.getOutgoing():
                     via = conn.getViaLaneID()
+                    if not conn.getToLane().allows(EGO_VCLASS) or (
+                        via and not net.getLane(via).allows(EGO_VCLASS)
+                    ):
+                        continue
                     target = via if via else conn.getToLane().getID()
                     succ.append(target)
+                    if conn.getDirection() == "t":
+                        turns.append(target)
                     rank = (
                         0 if conn.getDirection() == "s" else 1,
                         abs(conn.getToLane().getIndex() - lane.getIndex()),
@@ -140,10 +167,11 @@ class SumoRoadMap(RoadMap):
                     "width": float(lane.getWidth()),
                     "internal": internal,
                     "markings": markings,
-                    "left": None if internal or idx + 1 >= n else edge_lanes[idx + 1].getID(),
-                    "right": None if internal or idx == 0 else edge_lanes[idx - 1].getID(),
+                    "left": None if internal or idx + 1 >= n else _usable(edge_lanes[idx + 1]),
+                    "right": None if internal or idx == 0 else _usable(edge_lanes[idx - 1]),
                     "succ": tuple(sorted(set(succ))),
                     "next": straight[1] if straight else None,
+                    "turns": tuple(sorted(set(turns))),
                 }
         preds: dict[str, list[str]] = {k: [] for k in raw}
         prev_straight: dict[str, str] = {}
@@ -172,13 +200,14 @@ class SumoRoadMap(RoadMap):
                 predecessors=tuple(sorted(preds[lid])),
                 next_straight=nxt if isinstance(nxt, str) and nxt in raw else None,
                 prev_straight=prev_straight.get(lid),
+                turnarounds=tuple(t for t in r["turns"] if t in raw),  # type: ignore[attr-defined]
             )
         if not lanes:
             raise NetworkFileError(f"{path}: the network has no lanes (no edges to drive on)")
         junctions = [
             np.asarray(node.getShape(), dtype=np.float64)[:, :2]
             for node in net.getNodes()
-            if len(node.getShape()) >= 3
+            if len(node.getShape()) >= 3 and _serves_cars(node, lanes)
         ]
         return cls(lanes, junctions, str(path))
 

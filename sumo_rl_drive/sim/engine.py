@@ -245,8 +245,7 @@ class SumoEngine:
         for e in edges:
             self.topology.edge(e)
         self._refuse_with_virtual_egos(f"vehicle {vid!r}")
-        info = self.topology.edge(edges[0])
-        if not 0 <= lane < len(info.lanes):
+        if f"{edges[0]}_{lane}" not in self.topology.lanes:  # absent, or not for cars
             raise UnknownIdError("lane", f"{edges[0]}_{lane}", self.topology.lanes, "the network")
         rid = f"route.{vid}"
         self.api.route.add(rid, edges)

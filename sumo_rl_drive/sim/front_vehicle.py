@@ -186,7 +186,7 @@ class FrontVehicle:
         route = veh.getRoute(self.vid)
         index = veh.getRouteIndex(self.vid)
         if index >= len(route) - 2:
-            lane = route[-1] + "_0"
+            lane = self.topo.edge(route[-1]).lanes[0]  # the rightmost lane a car may use
             tail = road_ahead(self.topo, lane, ROUTE_HORIZON)
             if len(tail) > 1:
                 veh.setRoute(self.vid, list(route[index:]) + tail[1:])

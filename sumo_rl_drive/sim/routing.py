@@ -138,7 +138,7 @@ def plan_steps(topo: Topology, edges: tuple[str, ...]) -> list[RouteStep]:
                 turn = _DIRECTION.get(dirs[0], Instruction.STRAIGHT)
             jlen = min(lk.length for lk in links)
         else:
-            lanes = frozenset(range(len(info.lanes)))
+            lanes = frozenset(topo.lanes[k].index for k in info.lanes)
             turn = Instruction.FOLLOW_LANE
             jlen = 0.0
         steps.append(RouteStep(eid, start, info.length, turn, lanes, jlen))

@@ -2,6 +2,11 @@
 
 Everything here is plain Python data (picklable) derived from libsumo calls after the network
 is loaded; it never changes during a session, so it is computed once per network file.
+
+It holds only what a car may use (``sim/permissions.py``: vehicle class ``passenger``): lanes
+that class may not use (sidewalks, cycle lanes, rail, bus lanes), edges without such a lane
+(footways, cycleways, railways) and links it may not take are left out, so routes, lane
+following, navigation instructions and traffic never lead onto them.
 """
 
 from __future__ import annotations
@@ -10,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from sumo_rl_drive.sim.errors import UnknownIdError
+from sumo_rl_drive.sim.permissions import EGO_VCLASS, lane_allows
 
 
 @dataclass(frozen=True)
@@ -29,7 +35,7 @@ class LaneInfo:
 
     id: str
     edge: str
-    index: int  # 0 = rightmost
+    index: int  # SUMO's lane index, 0 = rightmost (which may be a sidewalk: not in the topology)
     length: float  # [m]
     width: float  # [m]
     links: tuple[Link, ...]
@@ -37,7 +43,8 @@ class LaneInfo:
 
 @dataclass(frozen=True)
 class EdgeInfo:
-    """A normal edge with its lanes (index 0 = rightmost)."""
+    """A normal edge with the lanes a car may use, rightmost first (their SUMO index is in
+    :class:`LaneInfo`; on an edge with a sidewalk the first is not ``<edge>_0``)."""
 
     id: str
     from_node: str
@@ -58,21 +65,34 @@ class Topology:
     lane_length_total: float = 0.0  # sum of the lengths of all lanes of normal edges [m]
 
     @classmethod
-    def read(cls, api: Any) -> Topology:
-        """Read the topology through the libsumo module ``api`` (a simulation must be loaded)."""
+    def read(cls, api: Any, vclass: str = EGO_VCLASS) -> Topology:
+        """Read the topology through the libsumo module ``api`` (a simulation must be loaded),
+        keeping the lanes, edges and links that vehicles of ``vclass`` may use."""
         edges: dict[str, EdgeInfo] = {}
         lanes: dict[str, LaneInfo] = {}
+        usable: dict[str, bool] = {}
+
+        def ok(lane_id: str) -> bool:
+            if lane_id not in usable:
+                usable[lane_id] = lane_allows(api, lane_id, vclass)
+            return usable[lane_id]
+
         for eid in api.edge.getIDList():
             if eid.startswith(":"):
                 continue
             n = api.edge.getLaneNumber(eid)
-            lane_ids = tuple(f"{eid}_{i}" for i in range(n))
-            for i, lid in enumerate(lane_ids):
+            lane_ids = tuple(lid for lid in (f"{eid}_{i}" for i in range(n)) if ok(lid))
+            if not lane_ids:
+                continue  # a footway, cycleway, railway: nothing for a car
+            for lid in lane_ids:
                 links = tuple(
-                    Link(lid, lk[0], lk[4], lk[6], float(lk[7])) for lk in api.lane.getLinks(lid)
+                    Link(lid, lk[0], lk[4], lk[6], float(lk[7]))
+                    for lk in api.lane.getLinks(lid)
+                    if ok(lk[0]) and (not lk[4] or ok(lk[4]))
                 )
+                index = int(lid.rsplit("_", 1)[1])
                 lanes[lid] = LaneInfo(
-                    lid, eid, i, api.lane.getLength(lid), api.lane.getWidth(lid), links
+                    lid, eid, index, api.lane.getLength(lid), api.lane.getWidth(lid), links
                 )
             markings = api.edge.getParameter(eid, "markings").lower() not in {
                 "none",
@@ -100,7 +120,7 @@ class Topology:
                 if to_edge is not None:
                     succ[lane.edge].add(to_edge)
         self.successors = {e: tuple(sorted(s)) for e, s in succ.items()}
-        self.component = _strongly_connected(self.successors)
+        self.component = strongly_connected(self.successors)
         self.lane_length_total = sum(lane.length for lane in self.lanes.values())
 
     # ------------------------------------------------------------------ lookups
@@ -154,7 +174,7 @@ class Topology:
         return self.lane_length_total
 
 
-def _strongly_connected(graph: dict[str, tuple[str, ...]]) -> dict[str, int]:
+def strongly_connected(graph: dict[str, tuple[str, ...]]) -> dict[str, int]:
     """Tarjan's algorithm, iterative; returns node -> component number."""
     index: dict[str, int] = {}
     low: dict[str, int] = {}

@@ -29,8 +29,11 @@ class BackgroundTraffic:
 
     Vehicles are inserted at random positions on random edges of the largest strongly connected
     part of the network (never within ``min_spawn_distance`` of an ego), each with a route to a
-    random reachable edge. A vehicle near the end of its route gets a new random destination, so
-    on closed maps vehicles roam; where they do leave the map, new ones replace them.
+    random reachable edge. Only lanes and edges a passenger car may use count (the topology
+    holds no others): no vehicle departs on a sidewalk, a cycleway or rail, and, the part being
+    strongly connected, none on a dead end or a one-way street it could not leave. A vehicle
+    near the end of its route gets a new random destination, so on closed maps vehicles roam;
+    where they do leave the map, new ones replace them.
     """
 
     def __init__(self, api: Any, topology: Topology) -> None:
@@ -147,7 +150,9 @@ class BackgroundTraffic:
     def _spawn_one(self, egos: np.ndarray) -> bool:
         origin = self._edges[int(self.rng.choice(len(self._edges), p=self._weights))]
         info = self.topo.edges[origin]
-        lane_index = int(self.rng.integers(len(info.lanes)))
+        # a lane a car may use (the topology holds no others: not ``<edge>_0`` where that is a
+        # sidewalk)
+        lane_index = self.topo.lanes[info.lanes[int(self.rng.integers(len(info.lanes)))]].index
         pos = float(self.rng.uniform(0.0, max(info.length - 1.0, 0.1)))
         if len(egos) and self.config.min_spawn_distance > 0:
             xy = np.asarray(self.api.simulation.convert2D(origin, pos, lane_index))

@@ -15,7 +15,6 @@ import sumo_rl_drive  # noqa: F401
 from sumo_rl_drive.envs import ENVS
 from sumo_rl_drive.envs.scenario import ScenarioError, load_scenario, scenario_path
 from sumo_rl_drive.envs.spawn import SpawnError
-from sumo_rl_drive.sim.errors import RouteNotFoundError
 from sumo_rl_drive.sim.sumo_home import sumo_binary
 
 TASKS = sorted(ENVS)
@@ -260,10 +259,9 @@ def test_navigation_needs_junctions(tmp_path: Path) -> None:
         ],
         check=True, capture_output=True,
     )  # fmt: skip
-    env = gym.make("sumo_rl_drive/Navigation-v0", network=str(out))
-    with pytest.raises(RouteNotFoundError, match="navigation needs a network"):
-        env.reset(seed=0)
-    env.close()
+    # a road with two dead ends: nowhere to start that a car can leave and come back to
+    with pytest.raises(SpawnError, match="a road a car can drive on from and come back to"):
+        gym.make("sumo_rl_drive/Navigation-v0", network=str(out))
 
 
 def test_spawn_option() -> None:
