@@ -62,6 +62,8 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     from sumo_rl_drive.sim import TrafficConfig
 
     results: dict[str, object] = {}
+    _check_tasks(args.tasks)  # bad input is refused before anything is measured
+    traffic = _validated(TrafficConfig, "bench --density", density=args.density)
     if args.tasks:
         comparison = bench_against_peer(
             list(args.tasks), steps=args.steps, rounds=args.rounds, peer=args.peers
@@ -134,7 +136,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         tuple(args.maps),
         resets=args.resets,
         steps=args.steps,
-        traffic=TrafficConfig(density=args.density),
+        traffic=traffic,
     )
     table = Table(title="simulation layer (one process)")
     for col in (
@@ -180,6 +182,14 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_tasks(tasks: Sequence[str]) -> None:
+    from sumo_rl_drive.envs import ENVS
+
+    unknown = [t for t in tasks if t.split("/")[-1] not in ENVS]
+    if unknown:
+        raise ConfigError(f"unknown task(s) {', '.join(unknown)}; known tasks: {', '.join(ENVS)}")
+
+
 def _cmd_demo(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -188,7 +198,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     for name in args.maps:
         with SumoSession(name, seed=args.seed) as s:
             e = s.local_engine
-            e.configure_traffic(TrafficConfig(density=args.density))
+            e.configure_traffic(_validated(TrafficConfig, "demo --density", density=args.density))
             s.reset(args.seed)
             for _ in tqdm(range(args.steps), desc=f"traffic on {name}", unit="step"):
                 e.step()

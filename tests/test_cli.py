@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
+
 from sumo_rl_drive.cli import main
 
 
@@ -65,3 +67,26 @@ def test_peer_ratios_are_per_round_and_the_median_row_is_a_real_round() -> None:
     # 0.1 s steps: 500 / 50, 1000 / 100, 250 / 25 simulated seconds per second
     assert comparison.ratios("T") == [10.0, 10.0, 10.0]
     assert comparison.median_ratio("T") == 10.0
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["networks", "build", "nosuch"], "no netconvert configuration"),
+        (["networks", "render", "nosuch", "--output", "OUT"], "network file not found: nosuch"),
+        (["bench", "--rounds", "0", "--tasks", "LaneKeeping-v0"], "rounds must be >= 1"),
+        (["bench", "--tasks", "NoSuch-v0"], "unknown task(s) NoSuch-v0; known tasks:"),
+        (["bench", "--density", "-1", "--tasks"], "bench --density: density: Input should be"),
+        (["demo", "--maps", "nosuch"], "network file not found: nosuch"),
+        (["demo", "--density", "-1", "--steps", "1"], "demo --density: density: Input should"),
+        (["train", "--seed", "-1", "--out", "OUT"], "train: seed: Input should be greater"),
+        (["study", "OUT/none.yaml"], "study file not found"),
+        (["record", "--task", "NoSuch-v0", "--out", "OUT/x.mp4"], "unknown task 'NoSuch-v0'"),
+    ],
+)
+def test_every_error_path_is_one_line(
+    argv: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main([a.replace("OUT", str(tmp_path)) for a in argv]) == 2
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0], lines
