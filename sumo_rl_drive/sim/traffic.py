@@ -30,8 +30,8 @@ class BackgroundTraffic:
     Vehicles are inserted at random positions on random edges of the largest strongly connected
     part of the network (never within ``min_spawn_distance`` of an ego), each with a route to a
     random reachable edge. Only lanes and edges a passenger car may use count (the topology
-    holds no others): no vehicle departs on a sidewalk, a cycleway or rail, and, the part being
-    strongly connected, none on a dead end or a one-way street it could not leave. A vehicle
+    holds no others): no vehicle departs on a sidewalk, a cycleway or rail, none on a one-way
+    street it could not leave (the part is strongly connected) and none on a dead end. A vehicle
     near the end of its route gets a new random destination, so on closed maps vehicles roam;
     where they do leave the map, new ones replace them.
     """
@@ -45,9 +45,11 @@ class BackgroundTraffic:
         self.stats = TrafficStats()
         self._counter = 0
         self._egos: tuple[str, ...] = ()
-        self._edges = topology.largest_component()
+        self._edges = topology.largest_component()  # destinations
+        # origins: not a dead end (an edge whose only way on is a U-turn)
+        self._origins = [e for e in self._edges if topology.choices(e)] or self._edges
         weights = np.array(
-            [self.topo.edges[e].length * len(self.topo.edges[e].lanes) for e in self._edges]
+            [self.topo.edges[e].length * len(self.topo.edges[e].lanes) for e in self._origins]
         )
         self._weights = weights / weights.sum()
         self._type_ready = False
@@ -148,7 +150,7 @@ class BackgroundTraffic:
         return None
 
     def _spawn_one(self, egos: np.ndarray) -> bool:
-        origin = self._edges[int(self.rng.choice(len(self._edges), p=self._weights))]
+        origin = self._origins[int(self.rng.choice(len(self._origins), p=self._weights))]
         info = self.topo.edges[origin]
         # a lane a car may use (the topology holds no others: not ``<edge>_0`` where that is a
         # sidewalk)
