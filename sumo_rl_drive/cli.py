@@ -12,7 +12,7 @@ from typing import Any, get_args
 from rich.console import Console
 from rich.table import Table
 
-from sumo_rl_drive.errors import ConfigError, SumoRlDriveError
+from sumo_rl_drive.errors import ConfigError, SumoRlDriveError, one_line
 
 console = Console(width=None if sys.stdout.isatty() else 140)
 
@@ -599,16 +599,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         # one line, as written: no wrapping, and brackets in the message are not markup
         console.print(f"[red]error:[/red] {escape(one_line(exc))}", soft_wrap=True)
         return 2
-
-
-def one_line(exc: BaseException) -> str:
-    """The message of ``exc`` on one line: a multi-line message (a scenario file's list of
-    problems) joined with "; " (after a line ending in ":" with a space)."""
-    text = ""
-    for line in (part.strip() for part in str(exc).splitlines()):
-        if line:
-            text += ("" if not text else " " if text.endswith(":") else "; ") + line
-    return text
 
 
 if __name__ == "__main__":

@@ -20,4 +20,15 @@ class ConfigError(SumoRlDriveError, ValueError):
     """An argument, option or setting that is not acceptable (the message says which and why)."""
 
 
-__all__ = ["ConfigError", "SumoRlDriveError"]
+def one_line(exc: BaseException) -> str:
+    """The message of ``exc`` on one line (as the command line prints it): the lines of a
+    multi-line message (a scenario file's list of problems) joined with "; ", or with a space
+    after a line that ends in ":"."""
+    text = ""
+    for line in (part.strip() for part in str(exc).splitlines()):
+        if line:
+            text += ("" if not text else " " if text.endswith(":") else "; ") + line
+    return text
+
+
+__all__ = ["ConfigError", "SumoRlDriveError", "one_line"]

@@ -13,7 +13,7 @@ import pytest
 import sumo_rl_drive
 from sumo_rl_drive import cli
 from sumo_rl_drive.envs.errors import InvalidActionError, ResetNeededError
-from sumo_rl_drive.errors import ConfigError, SumoRlDriveError
+from sumo_rl_drive.errors import ConfigError, SumoRlDriveError, one_line
 from sumo_rl_drive.sim.errors import SumoCommandError, UnknownIdError, WorkerError
 
 # the builtin base each class had before the root existed (``except`` clauses rely on them)
@@ -95,7 +95,7 @@ def test_command_error_names_the_command_and_sumos_message() -> None:
 
 def test_one_line() -> None:
     exc = ValueError("bad.yaml: invalid scenario:\n  a.b: too big\n  c: unknown key\n")
-    assert cli.one_line(exc) == "bad.yaml: invalid scenario: a.b: too big; c: unknown key"
+    assert one_line(exc) == "bad.yaml: invalid scenario: a.b: too big; c: unknown key"
 
 
 def test_the_cli_prints_our_errors_as_one_line_and_bugs_as_tracebacks(
