@@ -4,21 +4,27 @@
 #
 #   sumo-rl-drive study train/studies/cpu.yaml --workers 2 --out runs
 #
-# Estimated duration (an estimate, not a measured run of this file): training steps per second
-# of one run with one torch thread, measured on the project's 2-vCPU development machine
-# (model.learn after the first updates, per CPU-second of the run's process, i.e. a run with a
-# core to itself; docs/experiments/studies.md):
+# Estimated duration (an estimate, not a measured run of this file), from the training steps per
+# second of one run with one torch thread and a core to itself, measured by the cpu-hour study
+# (train/studies/cpu-hour.yaml, 2 workers on the project's 2-vCPU development machine;
+# docs/experiments/cpu-hour/):
 #
 #                    sac   tqc   dqn   iqn    [steps/s]
-#   CruiseControl-v0  43    23   690    89
-#   LaneKeeping-v0    41    24   460   104
+#   CruiseControl-v0  54-61 27-30 ~1000 123-142
+#   LaneKeeping-v0   153-159  *   406-679  **
 #
-# One seed of the four algorithms costs 50,000 x (1/43 + 1/23 + 1/690 + 1/89) = 4,000 s on
-# CruiseControl-v0 and 100,000 x (1/41 + 1/24 + 1/460 + 1/104) = 7,800 s on LaneKeeping-v0;
-# three seeds: 35,300 s = 9.8 core-hours of training, plus evaluations (a few percent). With
-# --workers 2 on two free cores: about 5-6 hours; --workers 4 on four: about 3 hours (the
-# longest run, tqc on LaneKeeping-v0, takes about 70 minutes at these rates). A slower or busy
-# machine takes proportionally longer: `sumo-rl-drive train` prints the steps/s of each run.
+#   * tqc on LaneKeeping-v0 here keeps the table's 2 x 256 networks (the cpu-hour study ran it
+#     with 2 x 64, 38-48 steps/s): taken as CruiseControl-v0's 27-30.
+#   ** not measured on an idle machine: taken as CruiseControl-v0's 123-142.
+#   sac on LaneKeeping-v0 trains the main job's file (2 x 64 networks, hence the higher rate).
+#
+# One seed of the four algorithms costs 50,000 x (1/57 + 1/29 + 1/1000 + 1/135) = 3,000 s on
+# CruiseControl-v0 and 100,000 x (1/156 + 1/28 + 1/550 + 1/135) = 5,100 s on LaneKeeping-v0;
+# three seeds: about 24,500 s = 6.8 core-hours of training, plus evaluations (a few percent;
+# more on LaneKeeping-v0, whose good policies drive full 3,000-step evaluation episodes). With
+# --workers 2 on two free cores: about 3.5-4 hours; --workers 4 on four: about 2 hours (the
+# longest run, tqc on LaneKeeping-v0, takes about an hour). A slower or busy machine takes
+# proportionally longer: `sumo-rl-drive train` prints the steps/s of each run.
 name: cpu
 tasks: [CruiseControl-v0, LaneKeeping-v0]
 algos: [sac, tqc, dqn, iqn]
