@@ -69,10 +69,11 @@ def _road(kind: str, **extra: str) -> dict[str, str]:
 def town_osm(path: Path) -> Path:
     """A small town (about 800 m × 800 m) with everything a real import has.
 
-    - a 4 × 4 grid of two-way residential and tertiary streets, 200 m apart, with sidewalks
-      and cycle lanes tagged on the tertiary ones;
-    - a one-way street (one row of the grid) and a one-way pair;
-    - a roundabout (``junction=roundabout``, radius 30 m) east of the grid with four arms;
+    - a 4 × 4 grid of residential, tertiary and secondary streets, 200 m apart, some with
+      sidewalks and cycle lanes tagged;
+    - a one-way row and a one-way column of the grid;
+    - a roundabout (``junction=roundabout``, radius 30 m) east of the grid with four arms,
+      the east one a dead end;
     - a footway, a cycleway, a pedestrian street and a path across blocks;
     - a railway through the town with a level crossing, and a rail siding;
     - service roads (a dead-end driveway, a parking aisle);
@@ -158,7 +159,7 @@ def town_osm(path: Path) -> Path:
 
 def long_road_osm(path: Path) -> Path:
     """A 2.4 km straight country road (four lanes, sidewalks, cycle lanes) and what lies
-    beside it: a footway and a railway alongside, a footway and a cycleway across it, a
+    beside it: a footway and a railway alongside, a footway across it, a cycleway off it, a
     dead-end side road and a service road. The road ends in dead ends at both ends, so no
     route ever comes back: no navigation, but a long straight for cruise control.
     """
