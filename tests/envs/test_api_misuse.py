@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 import gymnasium as gym
@@ -14,7 +13,6 @@ from sumo_rl_drive.envs.errors import ResetNeededError
 from sumo_rl_drive.envs.scenario import scenario_path
 from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.sim import RouteNotFoundError
-from sumo_rl_drive.sim.sumo_home import sumo_binary
 
 ZERO = np.zeros(1, dtype=np.float32)
 
@@ -71,18 +69,16 @@ def test_a_refused_reset_leaves_the_env_as_it_was(
 
 
 def test_step_after_a_failed_reset_needs_a_reset(tmp_path: Path) -> None:
-    # a network without junctions: the navigation reset fails after SUMO was reloaded
-    net = tmp_path / "line.net.xml"
-    subprocess.run(
-        [
-            str(sumo_binary("netgenerate")), "--grid", "--grid.x-number", "3",
-            "--grid.y-number", "1", "--grid.length", "300", "--no-turnarounds",
-            "--offset.disable-normalization", "-o", str(net),
-        ],
-        check=True, capture_output=True,
-    )  # fmt: skip
-    env = gym.make("sumo_rl_drive/Navigation-v0", network=str(net)).unwrapped
-    with pytest.raises(RouteNotFoundError):
+    # routes of 3-12 km on a map whose routes are shorter: the reset fails after SUMO started
+    text = (
+        scenario_path("Navigation-v0")
+        .read_text()
+        .replace("min_route_length: 300.0", "min_route_length: 3000.0")
+        .replace("max_route_length: 1200.0", "max_route_length: 12000.0")
+    )
+    (tmp_path / "far.yaml").write_text(text)
+    env = gym.make("sumo_rl_drive/Navigation-v0", scenario=str(tmp_path / "far.yaml")).unwrapped
+    with pytest.raises(RouteNotFoundError, match="no route of 3000-12000 m"):
         env.reset(seed=0)
     with pytest.raises(ResetNeededError, match="the last reset\\(\\) failed"):
         env.step(np.zeros(2, dtype=np.float32))

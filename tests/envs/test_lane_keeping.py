@@ -48,8 +48,10 @@ def _rollout(env: gym.Env, seed: int, actions: np.ndarray) -> list[np.ndarray]:
     obs, _ = env.reset(seed=seed)
     out = [obs]
     for a in actions:
-        obs, *_ = env.step(a)
+        obs, _, term, trunc, _ = env.step(a)
         out.append(obs)
+        if term or trunc:  # stepping on needs a reset
+            break
     return out
 
 
@@ -164,6 +166,8 @@ def test_pixels_show_the_road_and_the_ego() -> None:
     assert (img == GRAY.marking).sum() > 20  # lane markings
     # the view turns with the car: after steering for a while the picture differs
     for _ in range(40):
-        obs, *_ = env.step(np.array([0.3], dtype=np.float32))
+        obs, _, term, trunc, _ = env.step(np.array([0.3], dtype=np.float32))
+        if term or trunc:  # stepping on needs a reset
+            break
     assert not np.array_equal(obs["image"][0], img)
     env.close()
