@@ -55,9 +55,47 @@ def _cmd_soak(args: argparse.Namespace) -> int:
     return 0 if result.error is None else 1
 
 
+def _cmd_isolation(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.isolation_bench import bench_isolation, bench_training
+
+    rows = bench_isolation(list(args.tasks), steps=args.steps, rounds=args.rounds)
+    t = Table(
+        title=f"SUMO in a worker process against in this process (random actions, median of "
+        f"{args.rounds} interleaved rounds) [µs per step]"
+    )
+    for col in (
+        "task", "step", "step, worker", "×", "with resets", "with resets, worker", "×",
+    ):  # fmt: skip
+        t.add_column(col, justify="right")
+    for r in rows:
+        t.add_row(
+            r.task, f"{r.inprocess_step_us:.0f}", f"{r.process_step_us:.0f}",
+            f"{r.step_ratio:.2f}", f"{r.inprocess_loop_us:.0f}", f"{r.process_loop_us:.0f}",
+            f"{r.loop_ratio:.2f}",
+        )  # fmt: skip
+    console.print(t)
+    results: dict[str, object] = {"isolation": [r.as_dict() for r in rows]}
+    if args.isolation_train_steps:
+        trainings = []
+        for algo in ("sac", "dqn"):
+            tr = bench_training(algo=algo, steps=args.isolation_train_steps, rounds=args.rounds)
+            console.print(
+                f"{algo} on {tr.task}, {tr.steps} steps: {tr.inprocess_s:.1f} s in this "
+                f"process, {tr.process_s:.1f} s with a worker (× {tr.ratio:.2f})"
+            )
+            trainings.append(tr.as_dict())
+        results["training"] = trainings
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=2))
+        console.print(f"wrote {args.json}")
+    return 0
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     if args.soak:
         return _cmd_soak(args)
+    if args.isolation:
+        return _cmd_isolation(args)
     from sumo_rl_drive.bench import bench_against_peer, bench_reset_options, bench_sim
     from sumo_rl_drive.sim import TrafficConfig
 
@@ -485,6 +523,17 @@ def build_parser() -> argparse.ArgumentParser:
         choices=("auto", "process", "inprocess"),
         default="auto",
         help="where the soak run's SUMO runs (the env's sim_isolation)",
+    )
+    bench.add_argument(
+        "--isolation",
+        action="store_true",
+        help="instead: time the tasks with SUMO in this process and in a worker process",
+    )
+    bench.add_argument(
+        "--isolation-train-steps",
+        type=int,
+        default=0,
+        help="with --isolation: also time this many steps of SAC and DQN training both ways",
     )
     bench.add_argument(
         "--reset-options", action="store_true", help="also compare the reset mechanisms"

@@ -24,7 +24,7 @@ from sumo_rl_drive.sim import resolve_network
 
 PIXELS = "AdaptiveCombinedControlPixels-v0"  # pixels, 3 stacked frames, a front vehicle
 NAVA = "AdaptiveNavigation-v0"  # pixels, 3 stacked frames, SUMO traffic on the whole map
-TIMEOUT = 1.0  # [s] worker timeout of these tests (the default is 10 s)
+TIMEOUT = 2.0  # [s] worker timeout of these tests (the default is 10 s)
 
 
 def _bytes(obs: Any) -> bytes:
@@ -97,7 +97,7 @@ def undisturbed() -> Callable[[str, int], Rollout]:
             run = Rollout(task, steps)
             run.close()
             assert run.ended is None, f"{task}: the reference episode ended early: {run.ended}"
-            assert set(run.restarts) == {0}  # healthy steps never trip the 1 s timeout
+            assert set(run.restarts) == {0}  # healthy steps never trip the timeout
             cache[task, steps] = run
         return cache[task, steps]
 

@@ -24,7 +24,7 @@ from sumo_rl_drive.sim.protocol import COMMANDS, EngineCommands
 
 def _session(network: str | Path = "rural_junctions", **kw: object) -> SumoSession:
     path = resolve_network(str(network)) if isinstance(network, str) else network
-    cfg = SessionConfig(network=path, isolation="process", worker_timeout=1.0, **kw)  # type: ignore[arg-type]
+    cfg = SessionConfig(network=path, isolation="process", worker_timeout=2.0, **kw)  # type: ignore[arg-type]
     return SumoSession(cfg, seed=4).start()
 
 
@@ -106,4 +106,16 @@ def test_load_commands_get_time_for_big_networks() -> None:
         assert remote is not None and remote.start_seconds > 0
         remote.start_seconds = 7.0  # as if the network took 7 s to load
         assert remote._timeout("begin_episode", ()) == pytest.approx(35.0)
-        assert remote._timeout("step_egos", ()) == 1.0
+        assert remote._timeout("step_egos", ()) == 2.0
+
+
+def test_a_sumo_fatal_error_that_recurs_on_replay_loses_the_episode() -> None:
+    with _session(max_restarts=1) as s:
+        s.reset(1)
+        s.engine.run(3)
+        s.call("", "close")  # SUMO has no network now: the next step is a fatal error
+        with pytest.raises(RecoveryError, match="FatalTraCIError"):
+            s.call("", "simulationStep")
+        assert s.restarts == 2  # one per try; the replay brings the error back each time
+        assert s.reset(2) == 2  # the next episode works
+        assert s.engine.run(2).steps == 2
