@@ -18,7 +18,7 @@ from sumo_rl_drive.sim.config import (
     SessionConfig,
     TrafficConfig,
 )
-from sumo_rl_drive.sim.egos import EGO_TYPE, EgoMove, EgoReport, EgoStep, StepReport
+from sumo_rl_drive.sim.egos import EgoStep, StepReport
 from sumo_rl_drive.sim.errors import SumoSessionError, UnknownIdError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
@@ -28,11 +28,9 @@ from sumo_rl_drive.sim.protocol import EpisodeSpec
 from sumo_rl_drive.sim.routing import Route, Router
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
-from sumo_rl_drive.sim.topology import Topology, road_ahead
+from sumo_rl_drive.sim.topology import Topology
 from sumo_rl_drive.sim.traffic import BackgroundTraffic
-from sumo_rl_drive.sim.vtypes import ensure_vtype
-
-EGO_ROUTE_AHEAD = 400.0  # the ego twin's SUMO route reaches at least this far ahead [m]
+from sumo_rl_drive.sim.twins import EgoTwins
 
 
 @dataclass
@@ -79,7 +77,7 @@ def sumo_args(config: SessionConfig, seed: int) -> list[str]:
     return args
 
 
-class SumoEngine:
+class SumoEngine(EgoTwins):
     """libsumo, the network topology, and the traffic components of one simulation.
 
     Lifecycle: :meth:`start` once, :meth:`begin_episode` (or, for tools, :meth:`reset`) at each
@@ -267,141 +265,6 @@ class SumoEngine:
             obstacles = Obstacles(self.api, self.topology, vid)
             obstacles.configure(self._obstacle_config.get(vid, ObstacleConfig()))
             self.obstacles[vid] = obstacles
-
-    def add_ego(
-        self,
-        vid: str,
-        lane_id: str,
-        pos: float,
-        speed: float = 0.0,
-        length: float = 4.72,
-        width: float = 1.85,
-        twin: bool = True,
-    ) -> None:
-        """Insert a learning vehicle at ``pos`` [m] on ``lane_id``, driven by our dynamics.
-
-        It is inserted at once (no insertion checks), with speed mode 0 and lane changes off:
-        SUMO never moves it on its own; :meth:`step_egos` places it each step, and background
-        traffic sees it, brakes for it and overtakes it.
-
-        ``twin=False`` adds no SUMO vehicle (a *virtual* ego): for an episode in which nothing
-        in the simulation could see the ego -- no background traffic, front vehicle, obstacles
-        or other ego. :meth:`step_egos` then only advances SUMO for it and reports no
-        neighbours, leader or SUMO collisions; adding vehicles, traffic, a front vehicle or
-        obstacles later in the episode raises :class:`SumoSessionError`.
-        """
-        lane = self.topology.lane(lane_id)
-        if not twin:
-            self._refuse_with_virtual_egos(f"ego {vid!r}")
-            front = self._front_config.get(vid, FrontVehicleConfig())
-            obstacles = self._obstacle_config.get(vid, ObstacleConfig())
-            if self._egos or not self._traffic_config.empty or front.active or obstacles.active:
-                raise SumoSessionError(
-                    f"ego {vid!r} cannot be virtual (twin=False): other egos, background "
-                    "traffic, a front vehicle or obstacles would have to see it"
-                )
-            self._virtual.add(vid)
-            return
-        # minGap 0: getLeader gaps then start at the front bumper
-        ensure_vtype(self.api, EGO_TYPE, length, width, (255, 255, 255, 255), min_gap=0.0)
-        self.add_vehicle(vid, [lane.edge], lane.index, pos, speed, vtype=EGO_TYPE, ego=True)
-        self.api.vehicle.moveTo(vid, lane_id, pos)
-        self.api.vehicle.setSpeedMode(vid, 0)
-        self.api.vehicle.setLaneChangeMode(vid, 0)
-
-    def _refuse_with_virtual_egos(self, what: str) -> None:
-        if self._virtual:
-            names = ", ".join(repr(v) for v in sorted(self._virtual))
-            raise SumoSessionError(
-                f"cannot add {what} this episode: ego {names} has no SUMO twin (added with "
-                "twin=False), so nothing in the simulation would see it; reset first, or add "
-                "the ego with twin=True"
-            )
-
-    def step_egos(self, moves: list[EgoMove], radius: float = 60.0) -> EgoStep:
-        """Place every ego (``moveToXY``, keepRoute 2), advance one step, report per ego.
-
-        Args:
-            moves: one :class:`EgoMove` per ego.
-            radius: neighbours within this distance [m] are reported.
-        """
-        veh = self.api.vehicle
-        virtual = self._virtual
-        for m in moves:
-            if m.vid in virtual:
-                continue
-            try:
-                veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
-            except self.api.TraCIException:
-                if m.vid in veh.getIDList():
-                    raise
-                self._revive_ego(m)  # SUMO removed the twin: put it back, then move it
-                veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
-        report = self.step()
-        hits: dict[str, list[tuple[str, str]]] = {}
-        for collider, victim, kind in report.collisions:
-            hits.setdefault(collider, []).append((victim, kind))
-            hits.setdefault(victim, []).append((collider, kind))
-        out = {}
-        for m in moves:
-            vid = m.vid
-            if vid in virtual:
-                out[vid] = EgoReport(vid, NO_NEIGHBOURS, None, 0.0, False, (), ())
-                continue
-            self._extend_ego_route(vid)
-            leader = veh.getLeader(vid, 150.0) if vid in self._egos else None
-            leader_t = (str(leader[0]), float(leader[1])) if leader and leader[0] else None
-            front = self.front.get(vid)
-            obstacles = self.obstacles.get(vid)
-            out[vid] = EgoReport(
-                vid=vid,
-                neighbours=self.neighbours.query(vid, radius),
-                leader=leader_t,
-                leader_speed=float(veh.getSpeed(leader_t[0])) if leader_t else 0.0,
-                front_present=bool(front and front.present),
-                obstacles=obstacles.obstacles() if obstacles and obstacles.active else (),
-                sumo_collisions=tuple(hits[vid]) if vid in hits else (),
-            )
-        return EgoStep(report, out)
-
-    def _revive_ego(self, m: EgoMove) -> None:
-        """Put back an ego twin SUMO removed (a jam teleport after ``time_to_teleport`` of
-        standing, for instance); the following moveToXY inserts it where the ego is."""
-        veh = self.api.vehicle
-        edge = m.edge or next(iter(self.topology.edges))
-        rid = f"route.{m.vid}.revived{self.counters.steps}"
-        self.api.route.add(rid, [edge])
-        veh.add(m.vid, rid, typeID=EGO_TYPE, depart="now")
-        veh.setSpeedMode(m.vid, 0)
-        veh.setLaneChangeMode(m.vid, 0)
-        self.counters.extra["ego_revivals"] = self.counters.extra.get("ego_revivals", 0) + 1
-        self.neighbours = NeighbourQuery(self.api)  # its subscription went with it
-
-    def _extend_ego_route(self, vid: str) -> None:
-        """Keep the road ahead in the ego twin's SUMO route (SUMO looks for leaders along the
-        route only); a route set with :meth:`set_ego_route` is kept while the ego is on it."""
-        veh = self.api.vehicle
-        route = veh.getRoute(vid)
-        index = veh.getRouteIndex(vid)
-        if index < len(route) - 1:
-            return
-        lane = veh.getLaneID(vid)
-        if lane in self.topology.lanes:
-            ahead = road_ahead(self.topology, lane, veh.getLanePosition(vid) + EGO_ROUTE_AHEAD)
-            if len(ahead) > 1:
-                veh.setRoute(vid, ahead)
-
-    def set_ego_route(self, vid: str, edges: list[str]) -> None:
-        """Give the ego twin a route (e.g. the navigation route) so its leaders are found
-        along it; raises for edges that do not connect."""
-        for e in edges:
-            self.topology.edge(e)
-        if vid in self._virtual:
-            return  # no twin: nothing in SUMO looks for its leaders
-        veh = self.api.vehicle
-        current = veh.getRoadID(vid)
-        if current in edges:
-            veh.setRoute(vid, edges[edges.index(current) :])
 
     def configure_front_vehicle(self, ego: str, config: FrontVehicleConfig) -> None:
         """Front-vehicle behaviour for ``ego`` (applies at once and after later resets)."""
