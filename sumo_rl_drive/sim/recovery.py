@@ -33,6 +33,9 @@ LOAD_COMMANDS = frozenset({"start", "reset", "begin_episode"})
 """Commands that (re)load the network: their timeout grows with the measured start time."""
 LOAD_MARGIN = 5.0
 """A load command may take this many times the worker's measured start time [-]."""
+MAX_JOURNAL = 200_000
+"""Commands journalled per episode at most (~80 MB; replaying them takes minutes): beyond,
+the episode cannot be recovered."""
 
 
 @dataclass(frozen=True)
@@ -52,13 +55,17 @@ class Journal:
     ``settings`` holds the latest of each setting command (kept over a bare ``reset``),
     ``entries`` the episode's commands in order, each with the digest of its answer (a replay
     must reproduce every one); ``check`` is the position and result of the last entry that
-    returned a value (compared in full).
+    returned a value (compared in full). An episode of more than ``limit`` commands is not
+    kept (``overflowed``): it could not be replayed in reasonable time anyway.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, limit: int = MAX_JOURNAL) -> None:
+        self.limit = limit
         self.settings: dict[str, Entry] = {}
         self.entries: list[Entry] = []
         self.check: tuple[int, Any] | None = None
+        self.overflowed = False
+        self._new_settings: dict[str, Entry] = {}  # settings sent this episode
 
     def new_episode(self, name: str) -> None:
         """An episode-start command ``name`` is about to run: what came before stops
@@ -67,13 +74,22 @@ class Journal:
         if name == "begin_episode":
             self.settings = {}
         else:
-            for e in self.entries:
-                if e.name in SETTINGS and e.raised is None:
-                    self.settings[e.name] = e
+            self.settings.update(self._new_settings)
+        self._new_settings = {}
         self.entries = []
         self.check = None
+        self.overflowed = False
 
     def record(self, entry: Entry, result: Any = None) -> None:
+        if entry.name in SETTINGS and entry.raised is None:
+            self._new_settings[entry.name] = entry
+        if self.overflowed:
+            return
+        if len(self.entries) >= self.limit:
+            self.overflowed = True
+            self.entries = []
+            self.check = None
+            return
         self.entries.append(entry)
         if result is not None:
             self.check = (len(self.entries) - 1, result)
@@ -196,6 +212,12 @@ class RecoveringEngine(WorkerProxy):
         replay does not reproduce what was reported or no worker starts."""
         self.worker.kill()
         self.worker.close()
+        if self.journal.overflowed:
+            self.lost = (
+                f"{cause}; the episode is longer than {self.journal.limit:,} commands, too long "
+                "to replay"
+            )
+            raise RecoveryError(self.lost)
         if self.config.max_restarts == 0:
             self.lost = f"{cause}; recovery is off (max_restarts 0)"
             raise RecoveryError(self.lost)

@@ -119,3 +119,21 @@ def test_a_sumo_fatal_error_that_recurs_on_replay_loses_the_episode() -> None:
         assert s.restarts == 2  # one per try; the replay brings the error back each time
         assert s.reset(2) == 2  # the next episode works
         assert s.engine.run(2).steps == 2
+
+
+def test_an_episode_too_long_to_journal_is_not_replayed() -> None:
+    with _session() as s:
+        assert s._remote is not None
+        s._remote.journal.limit = 50  # instead of 200,000 commands
+        s.engine.configure_traffic(TrafficConfig(density=2.0))
+        s.reset(1)
+        for _ in range(60):
+            s.engine.step()
+        os.kill(s.worker_pid or 0, signal.SIGKILL)
+        with pytest.raises(RecoveryError, match="longer than 50 commands"):
+            s.engine.step()
+        s.reset(2)  # a new episode is journalled (and recovered) again
+        s.engine.run(5)
+        os.kill(s.worker_pid or 0, signal.SIGKILL)
+        assert s.engine.run(1).steps == 6
+        assert len(s.engine.vehicle_ids()) > 10  # the traffic setting outlived the overflow
