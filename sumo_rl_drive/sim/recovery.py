@@ -17,7 +17,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -125,18 +124,11 @@ class RecoveringEngine(WorkerProxy):
         config: the session's configuration (``worker_timeout``, ``worker_start_timeout``,
             ``max_restarts``).
         seed: the seed the session started with.
-        spawn: makes a new worker process (a test may start it another way).
     """
 
-    def __init__(
-        self,
-        config: SessionConfig,
-        seed: int,
-        spawn: Callable[[], EngineWorker] = EngineWorker,
-    ) -> None:
+    def __init__(self, config: SessionConfig, seed: int) -> None:
         self.config = config
         self.seed = seed
-        self._spawn_process = spawn
         self.journal = Journal()
         self.restarts = 0  # workers started after the first
         self.episode_restarts = 0  # of them, since the episode began
@@ -147,7 +139,7 @@ class RecoveringEngine(WorkerProxy):
 
     # ------------------------------------------------------------------ workers
     def _start_worker(self) -> EngineWorker:
-        worker = self._spawn_process()
+        worker = EngineWorker()
         t = time.perf_counter()
         try:
             worker.request("start", (self.config, self.seed), self.config.worker_start_timeout)

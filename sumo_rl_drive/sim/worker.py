@@ -160,7 +160,10 @@ class EngineWorker:
         if code is None:
             return "still running"
         if code < 0:
-            return f"killed by {signal.Signals(-code).name}"
+            try:
+                return f"killed by {signal.Signals(-code).name}"
+            except ValueError:
+                return f"killed by signal {-code}"
         return f"exit code {code}"
 
     def close(self) -> None:
@@ -179,11 +182,12 @@ class EngineWorker:
         self._conn.close()
 
     def kill(self) -> None:
-        """SIGKILL the worker (also when it is stopped) and wait for it."""
+        """SIGKILL the worker (also when it is stopped), wait for it, close the socket."""
         self.closed = True
         if self.alive():
             self._process.kill()
             self._exit_code(5.0)
+        self._conn.close()
 
 
 class WorkerProxy:
