@@ -118,6 +118,9 @@ def soak(
         warmup: growth is measured from the first sample at or after this step.
         progress: called with every sample.
         make_kwargs: passed to ``gym.make``.
+
+    An env that cannot be built raises as ``gym.make`` does; an exception while stepping or
+    resetting ends the run, and the result reports it (``error``).
     """
     import gymnasium as gym
 
