@@ -19,7 +19,7 @@ from sumo_rl_drive.sim.config import (
     TrafficConfig,
 )
 from sumo_rl_drive.sim.egos import EgoStep, StepReport
-from sumo_rl_drive.sim.errors import SumoSessionError, UnknownIdError
+from sumo_rl_drive.sim.errors import SumoCommandError, SumoSessionError, UnknownIdError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
 from sumo_rl_drive.sim.netfile import check_network_file, sumo_complaint
@@ -246,16 +246,20 @@ class SumoEngine(EgoTwins):
         if f"{edges[0]}_{lane}" not in self.topology.lanes:  # absent, or not for cars
             raise UnknownIdError("lane", f"{edges[0]}_{lane}", self.topology.lanes, "the network")
         rid = f"route.{vid}"
-        self.api.route.add(rid, edges)
-        self.api.vehicle.add(
-            vid,
-            rid,
-            typeID=vtype,
-            depart="now",
-            departLane=str(lane),
-            departPos=f"{pos:.3f}",
-            departSpeed=f"{speed:.3f}",
-        )
+        try:
+            self.api.route.add(rid, edges)
+            self.api.vehicle.add(
+                vid,
+                rid,
+                typeID=vtype,
+                depart="now",
+                departLane=str(lane),
+                departPos=f"{pos:.3f}",
+                departSpeed=f"{speed:.3f}",
+            )
+        except self.api.TraCIException as exc:
+            command = f"add_vehicle({vid!r}, {edges!r}, lane={lane})"
+            raise SumoCommandError(command, str(exc)) from None
         if ego:
             self._egos = (*self._egos, vid)
             self.traffic.set_egos(self._egos)
@@ -351,7 +355,11 @@ class SumoEngine(EgoTwins):
         """A raw libsumo call, e.g. ``call("vehicle", "getSpeed", "ego")``."""
         self._require()
         target = getattr(self.api, domain) if domain else self.api
-        result = getattr(target, function)(*args)
+        try:
+            result = getattr(target, function)(*args)
+        except self.api.TraCIException as exc:
+            name = f"{domain}.{function}" if domain else function
+            raise SumoCommandError(f"{name}{args!r}", str(exc)) from None
         if hasattr(result, "edges") and hasattr(result, "travelTime"):  # a TraCIStage
             return {"edges": list(result.edges), "length": result.length}
         return result

@@ -29,7 +29,7 @@ from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from sumo_rl_drive.sim.errors import WorkerError, WorkerLostError
+from sumo_rl_drive.sim.errors import SumoCommandError, WorkerError, WorkerLostError
 from sumo_rl_drive.sim.protocol import COMMANDS
 
 if TYPE_CHECKING:
@@ -65,8 +65,11 @@ def serve(conn: Connection) -> None:
             if name not in COMMANDS:
                 raise WorkerError(f"the simulation worker has no command {name!r}")
             conn.send(("ok", getattr(engine, name)(*args)))
-        except BaseException as exc:
+        except BaseException as caught:
             tb = traceback.format_exc()
+            exc: BaseException = caught
+            if type(caught).__name__ == "TraCIException":  # SUMO refused the command
+                exc = SumoCommandError(name, str(caught))
             status = "fatal" if type(exc).__name__ in FATAL_ERRORS else "err"
             try:
                 conn.send((status, (exc, tb)))
