@@ -224,3 +224,37 @@ def _uturns(path: Path, edge_id: str) -> set[str]:
         for c in lane.getOutgoing()
         if c.getToLane().allows("passenger") and c.getDirection() == "t"
     }
+
+
+SHIPPED = (
+    "DRT/osm.net.xml",
+    "A10KW/osm.net.xml",
+    "kuehne/kuehne.net.xml",
+    "highway/highway.net.xml",
+)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", SHIPPED)
+def test_networks_that_ship_with_sumo(name: str) -> None:
+    """Two OpenStreetMap imports, a small town grid and a highway from SUMO's own game
+    scenarios: every task runs 1,000 steps or is refused when built, with the reason."""
+    from sumo_rl_drive.sim.sumo_home import sumo_home
+
+    path = sumo_home() / "tools" / "game" / name
+    if not path.exists():
+        pytest.skip(f"{path} is not part of this SUMO installation")
+    ran = 0
+    for task in TASKS:
+        try:
+            env = gym.make(f"sumo_rl_drive/{task}", network=str(path))
+        except SpawnError as err:
+            assert path.name in str(err), err  # the network, and why
+            assert re.search(f"{NO_LONG_STRAIGHT}|{NO_THROUGH_ROAD}", str(err)), err
+            continue
+        try:
+            _drive(env, 1000, car_lanes(path))
+            ran += 1
+        finally:
+            env.close()
+    assert ran >= 7
