@@ -1,5 +1,5 @@
-"""Workers start without importing the user's main module: a plain script without a main guard
-and a ``python -c`` one-liner can each make several envs (the second and third run their SUMO in
+"""Workers start without importing the user's main module: a plain script without a main guard,
+a notebook (a real Jupyter kernel) and a ``python -c`` one-liner can each make several envs (the second and third run their SUMO in
 worker processes) and run the experiment layer, whose evaluation env is such a second env."""
 
 from __future__ import annotations
@@ -59,3 +59,17 @@ def test_plain_script_trains_a_run(tmp_path: Path) -> None:
     out = _run([str(script)], tmp_path)
     assert out.count("body") == 1
     assert "evaluated 300 1" in out
+
+
+def test_notebook_makes_three_envs(tmp_path: Path) -> None:
+    """The same cells in a real Jupyter kernel (whose ``__main__`` has no file at all)."""
+    import nbclient  # the dev extra's: a missing one is a failure, not a skip
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(SCRIPT)]
+    nbclient.NotebookClient(
+        nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}
+    ).execute()
+    out = "".join(o.get("text", "") for o in nb.cells[0].outputs if o.output_type == "stream")
+    assert out.count("body") == 1 and "in worker: [False, True, True]" in out
