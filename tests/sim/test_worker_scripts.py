@@ -1,6 +1,7 @@
 """Workers start without importing the user's main module: a plain script without a main guard,
 a notebook (a real Jupyter kernel) and a ``python -c`` one-liner can each make several envs
-(the second and third run their SUMO in worker processes) and run the experiment layer, whose evaluation env is such a second env."""
+(the second and third run their SUMO in worker processes) and run the experiment layer, whose
+evaluation env is such a second env."""
 
 from __future__ import annotations
 
