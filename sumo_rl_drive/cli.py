@@ -280,6 +280,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         baseline=args.baseline,
         hyperparameter_root=args.hyperparameters,
         keep_checkpoints=args.keep_checkpoints,
+        sim_isolation=args.sim_isolation,
     )
     spec.hyperparameters()  # a bad file or override is refused before anything is printed
     console.print(
@@ -582,6 +583,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="continue the run from its last checkpoint; a finished run is reported",
     )  # fmt: skip
     tr.add_argument("--threads", type=int, help="torch threads (default: torch's own)")
+    tr.add_argument(
+        "--sim-isolation", choices=("auto", "process", "inprocess"), default="auto",
+        help="where the training envs' SUMO runs: 'process' survives a SUMO crash "
+        "(see docs/simulation.md for its cost)",
+    )  # fmt: skip
     tr.add_argument(
         "--keep-checkpoints", choices=get_args(run_defaults.KeepCheckpoints), default="all",
         help="keep every checkpoint model, or the latest only (all are evaluated)",

@@ -24,6 +24,7 @@ from pydantic import BaseModel, ConfigDict, Field, NonNegativeInt, PositiveInt, 
 
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.checkpoint import CheckpointState, load_buffer
 from sumo_rl_drive.experiments.evaluation import (
@@ -111,6 +112,15 @@ class RunSpec(BaseModel):
     hyperparameter_root: str | None = Field(
         default=None, description="folder of the hyperparameter files (none: train/)"
     )
+    sim_isolation: Isolation = Field(
+        default="auto",
+        description=(
+            "where the training envs' SUMO runs (the env's sim_isolation): 'auto' (the first "
+            "env in this process), 'process' (a worker process that is replaced, and the "
+            "episode replayed, if SUMO dies: a SUMO fatal error cannot stop the run) or "
+            "'inprocess'"
+        ),
+    )
 
     @field_validator("task")
     @classmethod
@@ -195,23 +205,28 @@ def parse_overrides(texts: Sequence[str]) -> dict[str, Any]:
     return merged
 
 
-def _make_env_fn(task: str, action_type: str) -> Callable[[], gym.Env[Any, Any]]:
+def _make_env_fn(
+    task: str, action_type: str, sim_isolation: Isolation = "auto"
+) -> Callable[[], gym.Env[Any, Any]]:
     def make() -> gym.Env[Any, Any]:
         from stable_baselines3.common.monitor import Monitor
 
         import sumo_rl_drive  # noqa: F401 - registers the tasks in a fresh subprocess
 
-        return Monitor(gym.make(env_id(task), action_type=action_type))
+        return Monitor(gym.make(env_id(task), action_type=action_type, sim_isolation=sim_isolation))
 
     return make
 
 
-def make_train_env(task: str, action_type: str, n_envs: int) -> Any:
+def make_train_env(
+    task: str, action_type: str, n_envs: int, sim_isolation: Isolation = "auto"
+) -> Any:
     """The training VecEnv: one env in this process, or ``n_envs`` in subprocesses (libsumo
-    runs one simulation per process), each wrapped in SB3's ``Monitor``."""
+    runs one simulation per process), each wrapped in SB3's ``Monitor``; ``sim_isolation`` is
+    passed to every env."""
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-    fns = [_make_env_fn(task, action_type) for _ in range(n_envs)]
+    fns = [_make_env_fn(task, action_type, sim_isolation) for _ in range(n_envs)]
     if n_envs == 1:
         return DummyVecEnv(fns)
     return SubprocVecEnv(fns)
@@ -225,7 +240,9 @@ def _check_device(device: str) -> None:
             raise RunError("--device cuda: torch sees no CUDA device on this machine")
 
 
-_MAY_CHANGE = frozenset({"steps", "device", "torch_threads", "baseline", "keep_checkpoints"})
+_MAY_CHANGE = frozenset(
+    {"steps", "device", "torch_threads", "baseline", "keep_checkpoints", "sim_isolation"}
+)
 
 
 def _check_same_run(paths: RunPaths, spec: RunSpec, config: OffPolicyConfig) -> None:
@@ -383,7 +400,7 @@ def _train(
     from sumo_rl_drive.experiments.callbacks import RunRecorder
 
     seeds = eval_seeds(spec.eval_episodes)
-    env = make_train_env(spec.task, config.action_type, spec.n_envs)
+    env = make_train_env(spec.task, config.action_type, spec.n_envs, spec.sim_isolation)
     eval_env = make_eval_env(spec.task, config.action_type)
     try:
         if state is None:

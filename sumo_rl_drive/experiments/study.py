@@ -41,6 +41,7 @@ from pydantic import (
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.hyperparams import (
     HyperparameterError,
@@ -131,6 +132,10 @@ class StudySpec(BaseModel):
     keep_checkpoints: KeepCheckpoints = Field(
         default="all",
         description="checkpoint models each run keeps: every one, or the latest only",
+    )
+    sim_isolation: Isolation = Field(
+        default="auto",
+        description="where each run's training SUMO runs ('process': it survives a SUMO crash)",
     )
 
     @field_validator("tasks")
@@ -230,6 +235,7 @@ class StudySpec(BaseModel):
                 torch_threads=self.resources.cpus,
                 baseline=self.baseline,
                 keep_checkpoints=self.keep_checkpoints,
+                sim_isolation=self.sim_isolation,
             )
             for task in self.tasks
             for algo in self.algos
@@ -353,6 +359,8 @@ def train_args(run: RunSpec, out: str | os.PathLike[str]) -> list[str]:
         args.append("--no-baseline")
     if run.keep_checkpoints != "all":
         args += ["--keep-checkpoints", run.keep_checkpoints]
+    if run.sim_isolation != "auto":
+        args += ["--sim-isolation", run.sim_isolation]
     return [*args, "--resume", "--no-progress"]
 
 

@@ -148,10 +148,15 @@ def test_algorithm_families_train_on_a_pixel_task(algo: str, tmp_path: Path) -> 
 
 
 def test_same_seed_same_run(tmp_path: Path) -> None:
+    """Twice the same run, the second with its training SUMO in a worker process."""
     args = ["--task", "CruiseControl-v0", "--algo", "dqn", "--steps", "600", "--eval-every",
             "300", "--eval-episodes", "1", "--no-baseline", *TINY]  # fmt: skip
     assert train(tmp_path / "a", *args) == 0
-    assert train(tmp_path / "b", *args) == 0
+    assert train(tmp_path / "b", *args, "--sim-isolation", "process") == 0
+    config = yaml.safe_load(
+        (tmp_path / "b" / "CruiseControl-v0" / "dqn" / "seed0" / "config.yaml").read_text()
+    )
+    assert config["run"]["sim_isolation"] == "process"
 
     def without_clock(folder: Path, name: str) -> list[dict[str, str]]:
         rows = read_csv(folder / "CruiseControl-v0" / "dqn" / "seed0" / name)
