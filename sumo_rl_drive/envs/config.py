@@ -61,6 +61,11 @@ class SpawnConfig(_Frozen):
         default=0.0, ge=0.0, description="the road from a spawn point must be this long [m]"
     )
     speed: float = Field(default=0.0, ge=0.0, le=200.0, description="initial speed [km/h]")
+    lanes: Literal["one", "all"] = Field(
+        default="one",
+        description="road mode: every point on `lane` (one) or point i on lane i mod n of the "
+        "n lanes of its road (all)",
+    )
 
 
 class ThrottleSchedule(_Frozen):
@@ -130,6 +135,15 @@ class NavigationConfig(_Frozen):
         return self
 
 
+class AgentsConfig(_Frozen):
+    """Several learning cars in one simulation (multi-agent tasks)."""
+
+    max_agents: int = Field(default=16, ge=1, le=64, description="most cars the task takes")
+    min_gap: float = Field(
+        default=10.0, gt=0.0, description="least distance between two cars' centres at spawn [m]"
+    )
+
+
 class TaskConfig(_Frozen):
     """One task: map, episode setup, limits, what the agent controls and sees."""
 
@@ -159,6 +173,9 @@ class TaskConfig(_Frozen):
     obstacles: ObstacleConfig = Field(default_factory=ObstacleConfig)
     neighbour_radius: float = Field(default=60.0, gt=0.0, description="neighbours within [m]")
     view: ViewConfig = Field(default=DEFAULT_VIEW, description="top-down observation view")
+    agents: AgentsConfig | None = Field(
+        default=None, description="multi-agent settings (None: a single-agent task)"
+    )
 
     @property
     def solo(self) -> bool:

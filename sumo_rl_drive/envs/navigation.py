@@ -29,10 +29,14 @@ class NavigationStatus:
 
 
 class Navigator:
-    """Owns an episode's route and answers per step (no simulation calls except rerouting)."""
+    """Owns one car's route in an episode and answers per step (no simulation calls except
+    rerouting the car ``vid``)."""
 
-    def __init__(self, config: NavigationConfig, topology: Topology, road: RoadMap) -> None:
+    def __init__(
+        self, config: NavigationConfig, topology: Topology, road: RoadMap, vid: str = "ego"
+    ) -> None:
         self.config = config
+        self.vid = vid  # the car whose route this is (its SUMO twin is rerouted)
         self.topo = topology
         self.road = road
         self.plan: NavigationPlan | None = None
@@ -103,4 +107,4 @@ class Navigator:
             return
         self.reroutes += 1
         self._set(route)
-        engine.set_ego_route("ego", list(route.edges))
+        engine.set_ego_route(self.vid, list(route.edges))

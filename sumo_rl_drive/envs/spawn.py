@@ -11,6 +11,9 @@ from __future__ import annotations
 import itertools
 import math
 from collections import Counter
+from collections.abc import Iterable
+
+import numpy as np
 
 from sumo_rl_drive.envs.config import SpawnConfig
 from sumo_rl_drive.errors import SumoRlDriveError
@@ -77,10 +80,11 @@ def walk(road: RoadMap, lane_id: str, s: float) -> tuple[str, float]:
 
 
 def spawn_points(
-    road: RoadMap, lane_id: str, count: int, offset: float = 5.0
+    road: RoadMap, lane_id: str, count: int, offset: float = 5.0, all_lanes: bool = False
 ) -> list[tuple[str, float]]:
     """``count`` (lane, s) points evenly spaced over the road from ``lane_id`` (one lap where it
-    returns), each moved off junction lanes onto the next normal lane."""
+    returns), each moved off junction lanes onto the next normal lane; with ``all_lanes``
+    point i goes to lane ``i mod n`` of the n lanes of its road (same position along it)."""
     length = road_loop_length(road, lane_id)
     step = length / count
     points = []
@@ -90,6 +94,14 @@ def spawn_points(
         while info.internal and info.next_straight is not None:
             lane, s = info.next_straight, offset
             info = road.lane(lane)
+        if all_lanes:
+            siblings = sorted(
+                (v.index, k)
+                for k, v in road.lanes.items()
+                if v.road == info.road and not v.internal
+            )
+            lane = siblings[i % len(siblings)][1]
+            s = min(s, road.lane(lane).length)
         points.append((lane, s))
     return points
 
@@ -191,4 +203,61 @@ def resolve_spawns(
                 f"task needs {config.min_length:.0f} m"
             )
         return [(lane, config.offset)]
-    return spawn_points(road, lane, config.count, config.offset)
+    return spawn_points(road, lane, config.count, config.offset, config.lanes == "all")
+
+
+def _centres(road: RoadMap, spawns: list[tuple[str, float]]) -> np.ndarray:
+    return np.array([road.point_at(lane, s)[:2] for lane, s in spawns], dtype=float)
+
+
+def _greedy(centres: np.ndarray, order: Iterable[int], n: int, min_gap: float) -> list[int]:
+    chosen: list[int] = []
+    for i in order:
+        if all(math.dist(centres[i], centres[j]) >= min_gap for j in chosen):
+            chosen.append(int(i))
+            if len(chosen) == n:
+                break
+    return chosen
+
+
+def spawn_capacity(road: RoadMap, spawns: list[tuple[str, float]], min_gap: float) -> int:
+    """How many cars the spawn points hold at least ``min_gap`` [m] apart (body centres), taken
+    in order: a lower bound that :func:`choose_spawns` can always reach."""
+    return len(_greedy(_centres(road, spawns), range(len(spawns)), len(spawns), min_gap))
+
+
+def check_capacity(
+    road: RoadMap, spawns: list[tuple[str, float]], n: int, min_gap: float, where: str
+) -> None:
+    """Refuse ``n`` cars where the spawn points cannot hold them ``min_gap`` apart (SpawnError
+    naming the network, how many fit and what to change)."""
+    fits = spawn_capacity(road, spawns, min_gap)
+    if fits < n:
+        raise SpawnError(
+            f"{where}: {n} cars do not fit: the task's {len(spawns)} spawn points hold "
+            f"{fits} cars at least {min_gap:g} m apart; use at most {fits} agents, a smaller "
+            "agents.min_gap or more spawn points (spawn.count, spawn.lanes: all)"
+        )
+
+
+def choose_spawns(
+    road: RoadMap,
+    spawns: list[tuple[str, float]],
+    n: int,
+    rng: np.random.Generator,
+    min_gap: float,
+) -> list[int]:
+    """``n`` distinct spawn point indices drawn at random, the cars' body centres at least
+    ``min_gap`` [m] apart (one car: one uniform draw, as single-agent envs do). Where random
+    draws keep failing, the points in order (which :func:`check_capacity` guarantees)."""
+    if n == 1:
+        return [int(rng.integers(len(spawns)))]
+    centres = _centres(road, spawns)
+    for _ in range(20):
+        chosen = _greedy(centres, rng.permutation(len(spawns)), n, min_gap)
+        if len(chosen) == n:
+            return chosen
+    chosen = _greedy(centres, range(len(spawns)), n, min_gap)
+    if len(chosen) < n:
+        raise SpawnError(f"{n} cars do not fit {min_gap:g} m apart on the spawn points")
+    return chosen

@@ -66,6 +66,7 @@ class VehicleKind(IntEnum):
 
     VEHICLE = 0
     OBSTACLE = 1
+    EGO = 2  # a learning car (in frames drawn like the ego; observations never get one)
 
 
 @dataclass(frozen=True, slots=True)
@@ -327,7 +328,7 @@ class TopDownRenderer:
         self._multi_level = self.geometry.has_raised
         self._ego_boxes: dict[tuple[float, float], NDArray[np.int32]] = {}
         self._backgrounds: dict[tuple[int, int], UInt8Array] = {}
-        self._kind_rgb = (rgb.vehicle, rgb.obstacle)
+        self._kind_rgb = (rgb.vehicle, rgb.obstacle, rgb.ego)
 
     # ------------------------------------------------------------------ static layers
     def layer(self, level: Level) -> StaticLayer:
@@ -474,6 +475,7 @@ class TopDownRenderer:
         ego_size: tuple[float, float] | None = None,
         route: ArrayLike | None = None,
         target: tuple[float, float] | None = None,
+        draw_ego: bool = True,
     ) -> UInt8Array:
         """An RGB picture of the same view, shape (height, width, 3) uint8.
 
@@ -484,6 +486,8 @@ class TopDownRenderer:
             ego_size: (length, width) of the ego body [m]; default the renderer's.
             route: optional (K, 2) polyline [m] drawn over the road (e.g. the planned route).
             target: optional (x, y) [m] marked with a ring (e.g. the navigation target).
+            draw_ego: False draws no ego box at the pose (a scene view centred elsewhere,
+                its learning cars given as :attr:`VehicleKind.EGO` vehicles).
         """
         x, y, yaw, z = _pose(ego_pose)
         h, w = int(size[0]), int(size[1])
@@ -537,6 +541,8 @@ class TopDownRenderer:
             cv2.circle(img, (int(t[0]), int(t[1])), radius, pal.target, thick, cv2.LINE_AA, SHIFT)
         if v is not None and fixed is not None:
             self._fill_rgb(img, v, fixed, shown & ~other, ppm)
+        if not draw_ego:
+            return img
         # the ego: body centre at the pose, heading up
         length, width = self.ego_size if ego_size is None else ego_size
         hl, hw = 0.5 * length * ppm, 0.5 * width * ppm
@@ -554,9 +560,9 @@ class TopDownRenderer:
         which: NDArray[np.bool_],
         ppm: float,
     ) -> None:
-        obstacle = (v.data[:, 6] != 0).tolist() if v.has_kind else [False] * len(v)
+        kinds = v.data[:, 6].astype(np.int64).tolist() if v.has_kind else [0] * len(v)
         for i in np.flatnonzero(which).tolist():
-            self._box_rgb(img, fixed[i], self._kind_rgb[obstacle[i]], ppm)
+            self._box_rgb(img, fixed[i], self._kind_rgb[kinds[i]], ppm)
 
     def _box_rgb(
         self, img: UInt8Array, corners: NDArray[np.int32], colour: tuple[int, int, int], ppm: float

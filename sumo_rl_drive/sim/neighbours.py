@@ -70,6 +70,10 @@ class NeighbourQuery:
         self.api = api
         self._radius: dict[str, float] = {}
 
+    def forget(self, vid: str) -> None:
+        """``vid`` left the simulation (its subscription went with it)."""
+        self._radius.pop(vid, None)
+
     def query(self, vid: str, radius: float) -> Neighbours:
         api = self.api
         if self._radius.get(vid) != radius:

@@ -140,6 +140,11 @@ class Obstacles:
         self.placed += 1
         return obs
 
+    def remove_all(self) -> None:
+        """Take every active obstacle out of the simulation (its ego left the episode)."""
+        for oid in sorted(self.active):
+            self._remove(oid)
+
     def _remove(self, oid: str) -> None:
         try:
             self.api.vehicle.remove(oid)

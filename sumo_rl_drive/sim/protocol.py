@@ -85,6 +85,7 @@ class EngineCommands(Protocol):
     """The commands a simulation answers (each takes and returns plain, picklable values).
 
     Used by the envs: :meth:`begin_episode`, :meth:`step_egos`, :meth:`set_ego_route`,
+    :meth:`remove_ego` (multi-agent),
     :meth:`route`, :meth:`get_topology`. The others serve tools, benchmarks and tests.
     """
 
@@ -112,6 +113,11 @@ class EngineCommands(Protocol):
 
     def set_ego_route(self, vid: str, edges: list[str]) -> None:
         """Give the ego's SUMO twin a route (edges that connect)."""
+        ...
+
+    def remove_ego(self, vid: str) -> None:
+        """Take the ego ``vid`` (its twin, front vehicle and obstacles) out of the episode
+        while the other egos go on."""
         ...
 
     def route(self, from_edge: str, to_edge: str) -> Route:

@@ -38,6 +38,10 @@ class EgoTwins:
     def topology(self) -> Topology:
         raise NotImplementedError
 
+    @property
+    def traffic(self) -> Any:
+        raise NotImplementedError
+
     def step(self) -> StepReport:
         raise NotImplementedError
 
@@ -187,3 +191,31 @@ class EgoTwins:
         current = veh.getRoadID(vid)
         if current in edges:
             veh.setRoute(vid, edges[edges.index(current) :])
+
+    def remove_ego(self, vid: str) -> None:
+        """Take the ego ``vid`` out of the episode (its own episode ended) while the others go
+        on: its SUMO twin, front vehicle and obstacles leave the simulation, and background
+        traffic is no longer kept away from it. Later :meth:`step_egos` calls leave it out.
+
+        Raises:
+            SumoSessionError: ``vid`` is not an ego of this episode.
+        """
+        if vid in self._virtual:
+            self._virtual.discard(vid)
+            return
+        if vid not in self._egos:
+            known = ", ".join(self._egos) or "none"
+            raise SumoSessionError(f"no ego {vid!r} in this episode (egos: {known})")
+        front = self.front.pop(vid, None)
+        if front is not None:
+            front.remove()
+        obstacles = self.obstacles.pop(vid, None)
+        if obstacles is not None:
+            obstacles.remove_all()
+        try:
+            self.api.vehicle.remove(vid)
+        except self.api.TraCIException:
+            pass  # SUMO had removed the twin already (a teleport)
+        self.neighbours.forget(vid)
+        self._egos = tuple(e for e in self._egos if e != vid)
+        self.traffic.set_egos(self._egos)

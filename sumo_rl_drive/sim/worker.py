@@ -234,6 +234,9 @@ class WorkerProxy:
     def set_ego_route(self, vid: str, edges: list[str]) -> None:
         self._send("set_ego_route", (vid, edges))
 
+    def remove_ego(self, vid: str) -> None:
+        self._send("remove_ego", (vid,))
+
     def route(self, from_edge: str, to_edge: str) -> Route:
         result: Route = self._send("route", (from_edge, to_edge))
         return result

@@ -9,6 +9,7 @@ from enum import Enum
 import numpy as np
 
 from sumo_rl_drive.road.base import LanePose, RoadMap
+from sumo_rl_drive.sim.egos import EGO_TYPE
 from sumo_rl_drive.sim.neighbours import Neighbours
 from sumo_rl_drive.sim.obstacles import OBSTACLE_TYPE
 from sumo_rl_drive.vehicle.geometry import (
@@ -26,6 +27,7 @@ class CollisionKind(Enum):
     VEHICLE = "vehicle"
     OBSTACLE = "obstacle"
     OFF_ROAD = "off_road"
+    EGO = "ego"  # another learning car of the same simulation
 
 
 @dataclass(frozen=True)
@@ -44,6 +46,15 @@ class Collision:
 NO_COLLISION = Collision(CollisionKind.NONE)
 _NO_CENTRES = np.zeros((0, 2))
 _NO_YAWS = np.zeros(0)
+
+
+def _kind_of(vtype: str) -> CollisionKind:
+    """What a neighbour of SUMO type ``vtype`` is."""
+    if vtype == OBSTACLE_TYPE:
+        return CollisionKind.OBSTACLE
+    if vtype == EGO_TYPE:
+        return CollisionKind.EGO
+    return CollisionKind.VEHICLE
 
 
 def neighbour_boxes(n: Neighbours) -> tuple[np.ndarray, np.ndarray]:
@@ -75,19 +86,19 @@ def check_collision(
         hit = overlaps_any(ego, centres, yaws, neighbours.length, neighbours.width)
         if hit.any():
             i = int(np.flatnonzero(hit)[0])
-            kind = (
-                CollisionKind.OBSTACLE
-                if neighbours.types[i] == OBSTACLE_TYPE
-                else CollisionKind.VEHICLE
-            )
-            return Collision(kind, neighbours.ids[i], "boxes")
+            return Collision(_kind_of(neighbours.types[i]), neighbours.ids[i], "boxes")
     if road is not None and not road.box_on_road(
         ego.x, ego.y, ego.yaw, ego.length, ego.width, pose, z
     ):
         return Collision(CollisionKind.OFF_ROAD, None, "road")
-    for other, _kind in sumo_reported:
+    for other, _sumo_type in sumo_reported:
         if other in neighbours.other_level:
             continue
-        kind = CollisionKind.OBSTACLE if other.startswith("obstacle.") else CollisionKind.VEHICLE
+        if other in neighbours.ids:
+            kind = _kind_of(neighbours.types[neighbours.ids.index(other)])
+        else:
+            kind = (
+                CollisionKind.OBSTACLE if other.startswith("obstacle.") else CollisionKind.VEHICLE
+            )
         return Collision(kind, other, "sumo")
     return NO_COLLISION

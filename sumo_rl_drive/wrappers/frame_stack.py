@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 Observation: TypeAlias = NDArray[Any] | dict[str, NDArray[Any]]
 
 
-def _stacked_box(space: spaces.Space[Any], num_stack: int, name: str) -> spaces.Box:
+def stacked_box(space: spaces.Space[Any], num_stack: int, name: str) -> spaces.Box:
     """The ``Box`` of ``num_stack`` copies of ``space`` concatenated along axis 0."""
     if not isinstance(space, spaces.Box):
         raise TypeError(f"FrameStack stacks Box spaces, {name} is {space}")
@@ -83,7 +83,7 @@ class FrameStack(
         # Every stacked part by key ("" for a plain Box): its stacked space, its frames.
         parts = inner.spaces if isinstance(inner, spaces.Dict) else {"": inner}
         self._boxes: dict[str, spaces.Box] = {
-            key: _stacked_box(
+            key: stacked_box(
                 sub, self.num_stack, f"observation_space[{key!r}]" if key else "observation_space"
             )
             for key, sub in parts.items()
