@@ -71,8 +71,15 @@ class NeighbourQuery:
         self._radius: dict[str, float] = {}
 
     def forget(self, vid: str) -> None:
-        """``vid`` left the simulation (its subscription went with it)."""
-        self._radius.pop(vid, None)
+        """End ``vid``'s subscription (call before removing it: SUMO would otherwise look for
+        the vehicle at the next step and fail)."""
+        radius = self._radius.pop(vid, None)
+        if radius is not None:
+            tc = self.api.constants
+            try:
+                self.api.vehicle.unsubscribeContext(vid, tc.CMD_GET_VEHICLE_VARIABLE, radius)
+            except self.api.TraCIException:
+                pass  # the vehicle is gone already
 
     def query(self, vid: str, radius: float) -> Neighbours:
         api = self.api

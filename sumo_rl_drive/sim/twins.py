@@ -212,10 +212,10 @@ class EgoTwins:
         obstacles = self.obstacles.pop(vid, None)
         if obstacles is not None:
             obstacles.remove_all()
+        self.neighbours.forget(vid)
         try:
             self.api.vehicle.remove(vid)
         except self.api.TraCIException:
             pass  # SUMO had removed the twin already (a teleport)
-        self.neighbours.forget(vid)
         self._egos = tuple(e for e in self._egos if e != vid)
         self.traffic.set_egos(self._egos)
