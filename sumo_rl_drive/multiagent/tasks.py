@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
-from sumo_rl_drive.multiagent.env import MultiAgentDrivingEnv
+from sumo_rl_drive.multiagent.driving import MultiAgentDrivingEnv
 
 
 class MultiAgentTaskEnv(MultiAgentDrivingEnv):

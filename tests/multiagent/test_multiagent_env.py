@@ -15,7 +15,7 @@ from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
 from sumo_rl_drive.envs.spawn import SpawnError
 from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.multiagent import parallel_env
-from sumo_rl_drive.multiagent.env import MultiAgentDrivingEnv
+from sumo_rl_drive.multiagent.driving import MultiAgentDrivingEnv
 from sumo_rl_drive.sim.errors import SumoSessionError
 
 ACC = "MultiAgentAdaptiveCombinedControl-v0"
