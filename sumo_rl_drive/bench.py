@@ -11,10 +11,11 @@ import statistics
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
-from typing import Any, TypeVar
+from typing import TypeVar
 
 import numpy as np
 
+from sumo_rl_drive.env_bench import EnvBenchRow, bench_env, warm_up
 from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.sim import BUNDLED_MAPS, SumoSession, SumoSessionError, TrafficConfig
 
@@ -180,107 +181,6 @@ def _reset_options_on(name: str, repeats: int, vehicles: int) -> list[ResetOptio
 
 
 @dataclass(frozen=True)
-class EnvBenchRow:
-    """Throughput of one registered env with random actions (one process)."""
-
-    task: str
-    steps: int
-    step_us: float  # mean time of env.step (resets excluded) [µs]
-    resets: int
-    reset_ms: float  # median time of env.reset [ms]
-    floor_step_us: float  # libsumo floor, same map and traffic: moveToXY + simulationStep [µs]
-
-    @property
-    def steps_per_s(self) -> float:
-        return 1e6 / self.step_us
-
-    def as_dict(self) -> dict[str, float | int | str]:
-        d = asdict(self)
-        d["steps_per_s"] = self.steps_per_s
-        d["vs_floor"] = self.step_us / self.floor_step_us
-        return d
-
-
-def _libsumo_floor(network: str, steps: int, lane: str, traffic: TrafficConfig) -> float:
-    """µs per step of the least any env on SUMO does: move one vehicle, step (with the same
-    background traffic as the task)."""
-    import math
-
-    with SumoSession(network, seed=0) as s:
-        e = s.local_engine
-        e.configure_traffic(traffic)
-        s.reset(0)
-        e.add_ego("floor", lane, 10.0)
-        e.populate_traffic()
-        e.step()
-        api = e.api
-        x, y = api.vehicle.getPosition("floor")
-        angle = api.vehicle.getAngle("floor")
-        dx = 0.1 * math.sin(math.radians(angle))  # to and fro by 0.1 m: never "waiting"
-        dy = 0.1 * math.cos(math.radians(angle))
-        t = time.perf_counter()
-        for i in range(steps):
-            k = i % 2
-            api.vehicle.moveToXY("floor", "", -1, x + k * dx, y + k * dy, angle, 2, 5.0)
-            api.simulationStep()
-        return 1e6 * (time.perf_counter() - t) / steps
-
-
-WARMUP_STEPS = 50
-"""Untimed steps before every throughput measurement (ours and the peers'): first-call costs
-such as loading the compiled dynamics from numba's cache or rasterising a map stay out."""
-
-
-def _warm_up(env: Any, seed: int) -> None:
-    env.reset(seed=seed)
-    for _ in range(WARMUP_STEPS):
-        _, _, term, trunc, _ = env.step(env.action_space.sample())
-        if term or trunc:
-            env.reset()
-
-
-def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
-    """Time ``steps`` env steps with random actions (after :data:`WARMUP_STEPS` untimed
-    ones); resets are timed apart."""
-    import gymnasium as gym
-
-    import sumo_rl_drive  # noqa: F401  (registers the envs)
-    from sumo_rl_drive.envs import NAMESPACE
-
-    env: Any = gym.make(f"{NAMESPACE}/{task}").unwrapped
-    try:
-        env.action_space.seed(seed)
-        _warm_up(env, seed + 1)
-        reset_times = []
-        t = time.perf_counter()
-        env.reset(seed=seed)
-        reset_times.append(time.perf_counter() - t)
-        step_time = 0.0
-        for _ in range(steps):
-            action = env.action_space.sample()
-            t = time.perf_counter()
-            _, _, term, trunc, _ = env.step(action)
-            step_time += time.perf_counter() - t
-            if term or trunc:
-                t = time.perf_counter()
-                env.reset()
-                reset_times.append(time.perf_counter() - t)
-        network, traffic = env.config.network, env.config.traffic
-        lane = env.spawns[0][0]
-    finally:
-        env.close()
-    floor = _libsumo_floor(network, steps, lane, traffic)
-    return EnvBenchRow(
-        task,
-        steps,
-        1e6 * step_time / steps,
-        len(reset_times),
-        1000 * statistics.median(reset_times),
-        floor,
-    )
-
-
-@dataclass(frozen=True)
 class PeerBenchRow:
     """A peer simulator measured in the same run (random actions)."""
 
@@ -318,7 +218,7 @@ def bench_highway_env(steps: int = 200, seed: int = 0) -> PeerBenchRow | None:
     env = gym.make("highway-fast-v0", config=config)
     try:
         env.action_space.seed(seed)
-        _warm_up(env, seed + 1)
+        warm_up(env, seed + 1)
         env.reset(seed=seed)
         step_time, done = 0.0, 0
         while done < steps:

@@ -108,18 +108,20 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         )
         env_rows = comparison.envs
         et = Table(
-            title=f"environments, random actions (one process; resets timed apart; median of "
-            f"{args.rounds} rounds)"
+            title=f"environments, random actions (one process; median of {args.rounds} rounds; "
+            "floor: moveToXY + simulationStep with as many vehicles in SUMO, same run)"
         )
         for col in (
-            "task", "steps/s", "step [µs]", "reset [ms]", "libsumo floor [µs]", "× floor",
+            "task", "steps/s", "with resets", "step [µs]", "reset [ms]", "vehicles",
+            "floor [µs]", "target [µs]", "× floor",
         ):  # fmt: skip
             et.add_column(col, justify="right")
         for row in env_rows:
             d = row.as_dict()
             et.add_row(
-                row.task, f"{row.steps_per_s:,.0f}", f"{row.step_us:.0f}",
-                f"{row.reset_ms:.1f}", f"{row.floor_step_us:.0f}", f"{d['vs_floor']:.1f}",
+                row.task, f"{row.steps_per_s:,.0f}", f"{row.steps_per_s_with_resets:,.0f}",
+                f"{row.step_us:.0f}", f"{row.reset_ms:.2f}", f"{row.vehicles:.1f}",
+                f"{row.floor_step_us:.0f}", f"{row.target_step_us:.0f}", f"{d['vs_floor']:.1f}",
             )  # fmt: skip
         console.print(et)
         results["envs"] = [

@@ -104,6 +104,7 @@ class SumoEngine(EgoTwins):
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
+        self._empty = False  # no vehicle entered SUMO, and no raw call, since the last load
 
     # ------------------------------------------------------------------ components
     @property
@@ -148,6 +149,7 @@ class SumoEngine(EgoTwins):
         self._router = Router(self.api, topology)
         self._traffic = BackgroundTraffic(self.api, topology)
         self.neighbours = NeighbourQuery(self.api)
+        self._empty = True
         self._begin_episode()
 
     def reset(self, seed: int | None = None) -> int:
@@ -162,6 +164,7 @@ class SumoEngine(EgoTwins):
         self.seeds = EpisodeSeeds(self.seeds.next_seed() if seed is None else seed)
         self.api.load(sumo_args(self.config, self.seeds.sumo_seed))
         self.neighbours = NeighbourQuery(self.api)
+        self._empty = True
         self._begin_episode()
         return self.seeds.seed
 
@@ -178,7 +181,14 @@ class SumoEngine(EgoTwins):
         self._traffic_config = episode.traffic
         self._front_config = {c.vid: c.front_vehicle for c in episode.cars}
         self._obstacle_config = {c.vid: c.obstacles for c in episode.cars}
-        self.reset(episode.seed)
+        if self.traffic.stats.spawned:  # the episode that ends had traffic
+            self._empty = False
+        if self._empty and episode.traffic.empty and not any(c.twin for c in episode.cars):
+            # nothing in SUMO changed since the last load and nothing will: no reload
+            self.seeds = EpisodeSeeds(episode.seed)
+            self._begin_episode()
+        else:
+            self.reset(episode.seed)
         for car in episode.cars:
             self.add_ego(
                 car.vid, car.lane, car.pos, car.speed, car.length, car.width, twin=car.twin
@@ -243,6 +253,7 @@ class SumoEngine(EgoTwins):
         for e in edges:
             self.topology.edge(e)
         self._refuse_with_virtual_egos(f"vehicle {vid!r}")
+        self._empty = False
         if f"{edges[0]}_{lane}" not in self.topology.lanes:  # absent, or not for cars
             raise UnknownIdError("lane", f"{edges[0]}_{lane}", self.topology.lanes, "the network")
         rid = f"route.{vid}"
@@ -354,6 +365,7 @@ class SumoEngine(EgoTwins):
     def call(self, domain: str, function: str, *args: Any) -> Any:
         """A raw libsumo call, e.g. ``call("vehicle", "getSpeed", "ego")``."""
         self._require()
+        self._empty = False  # it may change anything
         target = getattr(self.api, domain) if domain else self.api
         try:
             result = getattr(target, function)(*args)
