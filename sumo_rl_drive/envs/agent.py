@@ -20,6 +20,7 @@ import numpy as np
 
 from sumo_rl_drive.envs.actions import ActionSpec
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.junctions import junction_info
 from sumo_rl_drive.envs.navigation import Navigator
 from sumo_rl_drive.envs.observations import Observation
 from sumo_rl_drive.envs.rewards import Reward
@@ -82,6 +83,7 @@ class EgoAgent:
         self.ego = EgoVehicle(vid, road)
         self.navigator: Navigator | None = None
         self.state: DrivingState | None = None
+        self.report: EgoReport | None = None  # the last report from the simulation
         self.steps = 0
         self.controls = Controls()
         self._prev_lane: str | None = None
@@ -205,6 +207,7 @@ class EgoAgent:
         prev: Controls,
         reset: bool = False,
     ) -> DrivingState:
+        self.report = report
         ego = self.ego
         vehicle = ego.dynamics.state
         pose = ego.pose
@@ -299,4 +302,5 @@ class EgoAgent:
             "is_success": s.success,
             "throttle": s.controls.throttle,
             "steer": s.controls.steer,
+            **junction_info(self.report, s),
         }

@@ -27,6 +27,7 @@ from sumo_rl_drive.envs.state import DrivingState
 from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim import SessionConfig, SumoSession, resolve_network
+from sumo_rl_drive.sim.egos import EgoReport
 from sumo_rl_drive.sim.errors import RecoveryError
 from sumo_rl_drive.sim.protocol import EpisodeSpec
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
@@ -170,6 +171,11 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
     def navigator(self) -> Navigator | None:
         """The car's navigator (navigation tasks; None before the first reset)."""
         return self.agent.navigator
+
+    @property
+    def report(self) -> EgoReport | None:
+        """The car's last report from the simulation (its junction view among it)."""
+        return self.agent.report
 
     @property
     def state(self) -> DrivingState | None:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from sumo_rl_drive.sim.junctions import JunctionView
 from sumo_rl_drive.sim.neighbours import Neighbours
 from sumo_rl_drive.sim.obstacles import Obstacle
 
@@ -58,6 +59,8 @@ class EgoReport:
         front_present: whether its front-vehicle controller has a vehicle on the road.
         obstacles: its active obstacles.
         sumo_collisions: SUMO-reported collisions involving it, as (other id, type).
+        junction: its current or next junction (within 50 m) and who has the right of way
+            there (None: none, or a virtual ego); see :mod:`sumo_rl_drive.sim.junctions`.
     """
 
     vid: str
@@ -67,6 +70,7 @@ class EgoReport:
     front_present: bool
     obstacles: tuple[Obstacle, ...]
     sumo_collisions: tuple[tuple[str, str], ...]
+    junction: JunctionView | None = None
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ from sumo_rl_drive.sim.config import (
 from sumo_rl_drive.sim.egos import EgoStep, StepReport
 from sumo_rl_drive.sim.errors import SumoCommandError, SumoSessionError, UnknownIdError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
+from sumo_rl_drive.sim.junctions import JunctionWatch
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
 from sumo_rl_drive.sim.netfile import check_network_file, sumo_complaint
 from sumo_rl_drive.sim.obstacles import Obstacles
@@ -101,6 +102,7 @@ class SumoEngine(EgoTwins):
         self.counters = EpisodeCounters()
         self._egos: tuple[str, ...] = ()
         self._virtual: set[str] = set()  # egos without a SUMO twin, this episode
+        self._watches: dict[str, JunctionWatch] = {}  # per ego, this episode
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
@@ -206,6 +208,7 @@ class SumoEngine(EgoTwins):
         self.obstacles = {}
         self._egos = ()
         self._virtual = set()
+        self._watches = {}
         self.traffic.configure(self._traffic_config)
         self.traffic.reset(self.seeds.rng("traffic"), ())
 

@@ -8,10 +8,16 @@ from __future__ import annotations
 
 from typing import Any
 
-from sumo_rl_drive.sim.config import FrontVehicleConfig, ObstacleConfig, TrafficConfig
+from sumo_rl_drive.sim.config import (
+    FrontVehicleConfig,
+    ObstacleConfig,
+    SessionConfig,
+    TrafficConfig,
+)
 from sumo_rl_drive.sim.egos import EGO_TYPE, EgoMove, EgoReport, EgoStep, StepReport
 from sumo_rl_drive.sim.errors import SumoSessionError
 from sumo_rl_drive.sim.front_vehicle import FrontVehicle
+from sumo_rl_drive.sim.junctions import JunctionLogic, JunctionWatch
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery
 from sumo_rl_drive.sim.obstacles import Obstacles
 from sumo_rl_drive.sim.topology import Topology, road_ahead
@@ -33,6 +39,8 @@ class EgoTwins:
     _traffic_config: TrafficConfig
     _front_config: dict[str, FrontVehicleConfig]
     _obstacle_config: dict[str, ObstacleConfig]
+    _watches: dict[str, JunctionWatch]
+    config: SessionConfig | None
 
     @property
     def topology(self) -> Topology:
@@ -142,16 +150,27 @@ class EgoTwins:
             leader_t = (str(leader[0]), float(leader[1])) if leader and leader[0] else None
             front = self.front.get(vid)
             obstacles = self.obstacles.get(vid)
+            neighbours = self.neighbours.query(vid, radius)
             out[vid] = EgoReport(
                 vid=vid,
-                neighbours=self.neighbours.query(vid, radius),
+                neighbours=neighbours,
                 leader=leader_t,
                 leader_speed=float(veh.getSpeed(leader_t[0])) if leader_t else 0.0,
                 front_present=bool(front and front.present),
                 obstacles=obstacles.obstacles() if obstacles and obstacles.active else (),
                 sumo_collisions=tuple(hits[vid]) if vid in hits else (),
+                junction=self._watch(vid).update(self.api),
             )
         return EgoStep(report, out)
+
+    def _watch(self, vid: str) -> JunctionWatch:
+        """The ego's junction watch (made at its first step of the episode)."""
+        watch = self._watches.get(vid)
+        if watch is None:
+            assert self.config is not None
+            watch = JunctionWatch(JunctionLogic.read(self.config.network), vid)
+            self._watches[vid] = watch
+        return watch
 
     def _revive_ego(self, m: EgoMove) -> None:
         """Put back an ego twin SUMO removed (a jam teleport after ``time_to_teleport`` of
