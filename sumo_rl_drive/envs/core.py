@@ -31,6 +31,7 @@ from sumo_rl_drive.sim.egos import EgoReport
 from sumo_rl_drive.sim.errors import RecoveryError
 from sumo_rl_drive.sim.protocol import EpisodeSpec
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
+from sumo_rl_drive.sim.twins import virtual_report
 from sumo_rl_drive.vehicle.ego import EgoVehicle
 
 RESET_OPTIONS = ("spawn",)  # the keys reset(options=...) takes
@@ -151,6 +152,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
             self, config, action_type, render_mode, network, sim_isolation, sim_timeout
         )
         self.agent = self.new_agent(EGO, streams="env")
+        self._virtual = virtual_report(EGO)  # SUMO's report of an ego without a twin
         self.observation_builder = self.agent.observation_builder
         self.reward_fn = self.agent.reward_fn
         self.observation_space = self.observation_builder.space()
@@ -242,8 +244,11 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
         assert self.session is not None
         engine = self.session.engine
         try:
-            step = engine.step_egos([move], self.config.neighbour_radius)  # 2. simulate
-            state = agent.observe(step.egos[EGO], engine)  # 3. observe
+            if self.config.solo:  # 2. simulate (no SUMO twin: nothing in SUMO to move or read)
+                report = self._virtual
+            else:
+                report = engine.step_egos([move], self.config.neighbour_radius).egos[EGO]
+            state = agent.observe(report, engine)  # 3. observe
         except RecoveryError as exc:
             self._no_episode = f"the simulation was lost ({exc})"
             return self._simulation_lost(exc)

@@ -26,6 +26,12 @@ from sumo_rl_drive.sim.vtypes import ensure_vtype
 EGO_ROUTE_AHEAD = 400.0  # the ego twin's SUMO route reaches at least this far ahead [m]
 
 
+def virtual_report(vid: str) -> EgoReport:
+    """The report of a virtual ego (no SUMO twin): no neighbours, leader or SUMO collisions,
+    whatever SUMO does; an env may use it without asking the simulation."""
+    return EgoReport(vid, NO_NEIGHBOURS, None, 0.0, False, (), ())
+
+
 class EgoTwins:
     """Ego commands of the engine (see :meth:`add_ego` and :meth:`step_egos`)."""
 
@@ -143,7 +149,7 @@ class EgoTwins:
         for m in moves:
             vid = m.vid
             if vid in virtual:
-                out[vid] = EgoReport(vid, NO_NEIGHBOURS, None, 0.0, False, (), ())
+                out[vid] = virtual_report(vid)
                 continue
             self._extend_ego_route(vid)
             leader = veh.getLeader(vid, 150.0) if vid in self._egos else None
