@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from sumo_rl_drive.sim.clean_state import CleanState
 from sumo_rl_drive.sim.config import (
     FrontVehicleConfig,
     ObstacleConfig,
@@ -106,6 +107,9 @@ class SumoEngine(EgoTwins):
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
+        self._raw_calls = False  # a raw call since the last reload
+        self.reload_every_episode = False  # True: no loadState shortcut (for comparisons)
+        self._clean = CleanState()  # the state right after a reload
         self._empty = False  # no vehicle entered SUMO, and no raw call, since the last load
 
     # ------------------------------------------------------------------ components
@@ -166,15 +170,17 @@ class SumoEngine(EgoTwins):
         self.seeds = EpisodeSeeds(self.seeds.next_seed() if seed is None else seed)
         self.api.load(sumo_args(self.config, self.seeds.sumo_seed))
         self.neighbours = NeighbourQuery(self.api)
-        self._empty = True
+        self._empty, self._raw_calls = True, False
         self._begin_episode()
         return self.seeds.seed
 
     def begin_episode(self, episode: EpisodeSpec) -> EgoStep:
         """Start the episode ``episode`` describes and take its first step.
 
-        In this order: traffic and per-car front-vehicle and obstacle settings, reload seeded
-        from ``episode.seed`` (:meth:`reset`), each car inserted (:meth:`add_ego`), their
+        In this order: traffic and per-car front-vehicle and obstacle settings, a clean
+        simulation seeded from ``episode.seed`` (a reload, :meth:`reset`, with traffic; the
+        state saved after a reload without; nothing where every ego lacks a twin and SUMO
+        holds nothing: see docs/simulation.md), each car inserted (:meth:`add_ego`), their
         controllers started, the traffic inserted, the cars' routes set, and one
         :meth:`step_egos` with every car at its ``move``. The settings replace earlier ones,
         so the episode depends on nothing before this call.
@@ -189,6 +195,8 @@ class SumoEngine(EgoTwins):
             # nothing in SUMO changed since the last load and nothing will: no reload
             self.seeds = EpisodeSeeds(episode.seed)
             self._begin_episode()
+        elif episode.traffic.empty and not (self.reload_every_episode or self._raw_calls):
+            self._restore_clean(episode.seed)
         else:
             self.reset(episode.seed)
         for car in episode.cars:
@@ -202,6 +210,22 @@ class SumoEngine(EgoTwins):
                 self.set_ego_route(car.vid, list(car.route))
         return self.step_egos([c.move for c in episode.cars], episode.neighbour_radius)
 
+    def _restore_clean(self, seed: int) -> None:
+        """A clean state for an episode without background traffic, seeded from ``seed``: the
+        state saved after this engine's first such reload (:class:`CleanState`). Nothing in
+        such an episode draws from SUMO's random state (the twins are placed, obstacles stand,
+        the front vehicle follows set speeds with a fixed speed factor), the one thing a
+        reload would set otherwise: tested to give the reloaded episodes bit for bit."""
+        if self._clean.saved:
+            self._clean.restore(self.api)
+            self.seeds = EpisodeSeeds(seed)
+            self.neighbours = NeighbourQuery(self.api)
+            self._begin_episode()
+        else:
+            self.reset(seed)
+            self._clean.save(self.api)
+        self._empty = False
+
     def _begin_episode(self) -> None:
         self.counters = EpisodeCounters()
         self.front = {}
@@ -213,6 +237,7 @@ class SumoEngine(EgoTwins):
         self.traffic.reset(self.seeds.rng("traffic"), ())
 
     def close(self) -> None:
+        self._clean.close()
         if self.api is not None:
             try:
                 self.api.close()
@@ -368,7 +393,7 @@ class SumoEngine(EgoTwins):
     def call(self, domain: str, function: str, *args: Any) -> Any:
         """A raw libsumo call, e.g. ``call("vehicle", "getSpeed", "ego")``."""
         self._require()
-        self._empty = False  # it may change anything
+        self._empty, self._raw_calls = False, True  # it may change anything, even over loadState
         target = getattr(self.api, domain) if domain else self.api
         try:
             result = getattr(target, function)(*args)

@@ -14,14 +14,20 @@ from sumo_rl_drive.sim.vtypes import ensure_vtype
 
 FRONT_TYPE = "srd_front"
 ROUTE_HORIZON = 3000.0  # the front vehicle's route reaches this far ahead [m]
+SPEED_FACTOR = 2.0
+"""The front vehicle's speed factor [-]: it may follow its target speed up to this many times
+the speed limit. SUMO would draw one at insertion from its own random generator (the default
+type's 10 % spread) and cap every target at factor × limit: a target the scenario drew would
+then not be reached, and the episode would depend on SUMO's random state."""
 
 
 class FrontVehicle:
     """One ego's front vehicle (SUMO id ``front.<ego>``).
 
     It is a SUMO vehicle on the road ahead of the ego, keeping its lane (lane changes off) and
-    following a target speed drawn from ``speed_range`` anew at random intervals; SUMO's
-    car-following model keeps it from hitting whatever is ahead of it.
+    following a target speed drawn from ``speed_range`` anew at random intervals (whatever the
+    speed limit: see :data:`SPEED_FACTOR`); SUMO's car-following model keeps it from hitting
+    whatever is ahead of it. Nothing about it depends on SUMO's random state.
     """
 
     def __init__(self, api: Any, topology: Topology, ego: str) -> None:
@@ -164,6 +170,7 @@ class FrontVehicle:
         # moveTo inserts a pending vehicle at once, without SUMO's insertion safety checks
         # (which refuse a spot in front of a fast ego)
         veh.moveTo(self.vid, lane_id, pos)
+        veh.setSpeedFactor(self.vid, SPEED_FACTOR)
         veh.setLaneChangeMode(self.vid, 0)
         veh.setSpeed(self.vid, self.target_speed)
         self._next_change = now + float(self.rng.uniform(*self.config.speed_change_interval))
