@@ -91,7 +91,30 @@ def _cmd_isolation(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_multiagent_bench(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.multiagent.bench import PAIRS, bench_multiagent, print_rows
+
+    tasks = [t.split("/")[-1] for t in args.multiagent_tasks]
+    unknown = [t for t in tasks if t not in PAIRS]
+    if unknown:
+        raise ConfigError(
+            f"unknown multi-agent task(s) {', '.join(unknown)}; known: {', '.join(PAIRS)}"
+        )
+    if any(n < 1 or n > 16 for n in args.agents):
+        raise ConfigError(f"bench --agents: numbers of cars from 1 to 16, got {args.agents}")
+    rows = bench_multiagent(tasks, tuple(args.agents), agent_steps=args.steps, rounds=args.rounds)
+    print_rows(rows, console)
+    if args.json:
+        Path(args.json).write_text(
+            json.dumps({"multiagent": [r.as_dict() for r in rows]}, indent=1)
+        )
+        console.print(f"wrote {args.json}")
+    return 0
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
+    if args.multiagent:
+        return _cmd_multiagent_bench(args)
     if args.soak:
         return _cmd_soak(args)
     if args.isolation:
@@ -537,6 +560,18 @@ def build_parser() -> argparse.ArgumentParser:
         type=int,
         default=0,
         help="with --isolation: also time this many steps of SAC and DQN training both ways",
+    )
+    bench.add_argument(
+        "--multiagent",
+        action="store_true",
+        help="instead: agent-steps/s of the multi-agent tasks for --agents cars beside their "
+        "single-agent tasks (--steps agent-steps each)",
+    )
+    bench.add_argument("--agents", nargs="*", type=int, default=[1, 2, 4, 8, 16])
+    bench.add_argument(
+        "--multiagent-tasks",
+        nargs="*",
+        default=["MultiAgentAdaptiveCombinedControl-v0", "MultiAgentAdaptiveNavigation-v0"],
     )
     bench.add_argument(
         "--reset-options", action="store_true", help="also compare the reset mechanisms"

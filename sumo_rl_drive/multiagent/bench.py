@@ -1,0 +1,199 @@
+"""``sumo-rl-drive bench --multiagent``: agent-steps per second of the multi-agent tasks for
+several numbers of cars, beside the single-agent task each is built from, in one run.
+
+Random actions, one process (SUMO in this process), resets timed apart. An agent-step is one
+car's step; an env step with k live cars is k agent-steps. Cars that end leave the episode,
+so the mean number of live cars per step is below N: it is reported beside each row.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+# multi-agent task -> the single-agent task it is built from
+PAIRS: dict[str, str] = {
+    "MultiAgentAdaptiveCombinedControl-v0": "AdaptiveCombinedControl-v0",
+    "MultiAgentAdaptiveNavigation-v0": "AdaptiveNavigation-v0",
+}
+AGENTS = (1, 2, 4, 8, 16)
+WARMUP_STEPS = 30
+
+
+@dataclass(frozen=True)
+class AgentStepRow:
+    """One measurement: ``agents`` cars (0: a single-agent DrivingEnv; its ``task`` is the
+    single-agent task, or the multi-agent task whose scenario it runs with one car)."""
+
+    task: str
+    agents: int
+    env_steps: int
+    agent_steps: int
+    step_seconds: float  # time in step() [s], resets excluded
+    resets: int
+    reset_seconds: float  # time in reset() [s]
+
+    @property
+    def agent_step_us(self) -> float:
+        """Time per agent-step [µs]."""
+        return 1e6 * self.step_seconds / self.agent_steps
+
+    @property
+    def agent_steps_per_s(self) -> float:
+        return self.agent_steps / self.step_seconds
+
+    @property
+    def mean_live(self) -> float:
+        """Live cars per env step, on average."""
+        return self.agent_steps / self.env_steps
+
+    def as_dict(self) -> dict[str, float | int | str]:
+        d: dict[str, float | int | str] = dict(asdict(self))
+        d["agent_step_us"] = self.agent_step_us
+        d["agent_steps_per_s"] = self.agent_steps_per_s
+        d["mean_live"] = self.mean_live
+        return d
+
+
+def _single_env(task: str) -> Any:
+    """The single-agent ``task``, or for a multi-agent task id a single-agent DrivingEnv on
+    its scenario (same map, traffic and car setup, one car), frames stacked as the task
+    says."""
+    from sumo_rl_drive.envs import make_task
+
+    if task not in PAIRS:
+        return make_task(task, sim_isolation="inprocess")
+    from sumo_rl_drive.envs.core import DrivingEnv
+    from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
+    from sumo_rl_drive.wrappers import FrameStack
+
+    config = load_scenario(scenario_path(task))
+    env: Any = DrivingEnv(config, sim_isolation="inprocess")
+    return FrameStack(env, config.frame_stack) if config.frame_stack > 1 else env
+
+
+def bench_single(task: str, agent_steps: int, seed: int = 0) -> AgentStepRow:
+    """``agent_steps`` steps of a single-agent env (see :func:`_single_env`)."""
+    env = _single_env(task)
+    try:
+        env.action_space.seed(seed)
+        env.reset(seed=seed + 1)
+        for _ in range(WARMUP_STEPS):
+            *_, term, trunc, _ = env.step(env.action_space.sample())
+            if term or trunc:
+                env.reset()
+        t = time.perf_counter()
+        env.reset(seed=seed)
+        reset_s, resets, step_s = time.perf_counter() - t, 1, 0.0
+        for _ in range(agent_steps):
+            action = env.action_space.sample()
+            t = time.perf_counter()
+            *_, term, trunc, _ = env.step(action)
+            step_s += time.perf_counter() - t
+            if term or trunc:
+                t = time.perf_counter()
+                env.reset()
+                reset_s += time.perf_counter() - t
+                resets += 1
+    finally:
+        env.close()
+    return AgentStepRow(task, 0, agent_steps, agent_steps, step_s, resets, reset_s)
+
+
+def bench_multi(task: str, n: int, agent_steps: int, seed: int = 0) -> AgentStepRow:
+    """``n`` cars of the multi-agent ``task`` until ``agent_steps`` agent-steps are taken."""
+    from sumo_rl_drive.multiagent import parallel_env
+
+    env: Any = parallel_env(task, n_agents=n, sim_isolation="inprocess")
+    rng = np.random.default_rng(seed)
+
+    def actions() -> dict[str, Any]:
+        out = {}
+        for a in env.agents:
+            space = env.action_space(a)
+            out[a] = rng.uniform(space.low, space.high).astype(np.float32)
+        return out
+
+    try:
+        env.reset(seed=seed + 1)
+        for _ in range(WARMUP_STEPS):
+            env.step(actions())
+            if not env.agents:
+                env.reset()
+        t = time.perf_counter()
+        env.reset(seed=seed)
+        reset_s, resets, step_s, taken, env_steps = time.perf_counter() - t, 1, 0.0, 0, 0
+        while taken < agent_steps:
+            acts = actions()
+            t = time.perf_counter()
+            env.step(acts)
+            step_s += time.perf_counter() - t
+            taken += len(acts)
+            env_steps += 1
+            if not env.agents:
+                t = time.perf_counter()
+                env.reset()
+                reset_s += time.perf_counter() - t
+                resets += 1
+    finally:
+        env.close()
+    return AgentStepRow(task, n, env_steps, taken, step_s, resets, reset_s)
+
+
+def bench_multiagent(
+    tasks: list[str] | None = None,
+    agents: tuple[int, ...] = AGENTS,
+    agent_steps: int = 3000,
+    seed: int = 0,
+    rounds: int = 1,
+) -> list[AgentStepRow]:
+    """Per multi-agent task: its single-agent task, a single-agent env on its scenario, then
+    each number of cars; ``rounds`` times interleaved (round r seeded ``seed + r``), the row
+    of median cost per agent-step kept."""
+    plan: list[tuple[str, int]] = []
+    for task in tasks or list(PAIRS):
+        plan += [(PAIRS[task], 0), (task, 0), *((task, n) for n in agents)]
+    measured: dict[tuple[str, int], list[AgentStepRow]] = {k: [] for k in plan}
+    for r in range(rounds):
+        for task, n in plan:
+            row = (
+                bench_single(task, agent_steps, seed + r)
+                if n == 0
+                else bench_multi(task, n, agent_steps, seed + r)
+            )
+            measured[(task, n)].append(row)
+    return [
+        sorted(measured[k], key=lambda row: row.agent_step_us)[len(measured[k]) // 2] for k in plan
+    ]
+
+
+def print_rows(rows: list[AgentStepRow], console: Any) -> None:
+    """The table of ``bench --multiagent``: per multi-agent task, the single-agent task, a
+    single-agent env on the multi-agent scenario ("single, same scenario") and each N; "×"
+    is the cost per agent-step over that of the single-agent env on the same scenario."""
+    from rich.table import Table
+
+    t = Table(
+        title="agent-steps per second, random actions (one process; resets timed apart); "
+        "×: cost per agent-step ÷ a single-agent env's on the same scenario"
+    )
+    for col in (
+        "task", "cars", "mean live", "agent-steps/s", "µs per agent-step", "×", "resets",
+    ):  # fmt: skip
+        t.add_column(col, justify="right")
+    same = 0.0
+    for r in rows:
+        kind = str(r.agents)
+        if r.agents == 0:
+            kind = "single, same scenario" if r.task in PAIRS else "single-agent task"
+            if r.task in PAIRS:
+                same = r.agent_step_us
+        t.add_row(
+            r.task, kind, f"{r.mean_live:.1f}", f"{r.agent_steps_per_s:,.0f}",
+            f"{r.agent_step_us:.0f}", f"{r.agent_step_us / same:.2f}" if same else "",
+            str(r.resets),
+        )  # fmt: skip
+    console.print(t)
