@@ -306,11 +306,17 @@ def _cmd_train(args: argparse.Namespace) -> int:
         hyperparameter_root=args.hyperparameters,
         keep_checkpoints=args.keep_checkpoints,
         sim_isolation=args.sim_isolation,
+        agents=args.agents,
     )
     spec.hyperparameters()  # a bad file or override is refused before anything is printed
     console.print(
         f"training {spec.algo} on {spec.task} for {spec.steps:,} steps (seed {spec.seed}, "
-        f"{spec.n_envs} env{'s' if spec.n_envs > 1 else ''}); run folder: "
+        + (
+            f"{spec.agents} cars, one shared policy"
+            if spec.agents
+            else f"{spec.n_envs} env{'s' if spec.n_envs > 1 else ''}"
+        )
+        + f"); run folder: "
         f"{spec.folder(args.out)}"
     )
     result = train_run(
@@ -569,6 +575,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--agents", nargs="*", type=int, default=[1, 2, 4, 8, 16])
     bench.add_argument(
+        "--multiagent-policy",
+        choices=("random", "baseline"),
+        default="random",
+        help="with --multiagent: random actions, or every car driven by its baseline "
+        "controller (not timed; the cars stay on the road)",
+    )
+    bench.add_argument(
         "--multiagent-tasks",
         nargs="*",
         default=["MultiAgentAdaptiveCombinedControl-v0", "MultiAgentAdaptiveNavigation-v0"],
@@ -595,6 +608,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--algo", default=run_defaults.DEFAULT_ALGO, help="algorithm key (dqn, ..., tqc)"
     )
     tr.add_argument("--seed", type=int, default=0, help="seed of the model and the envs")
+    tr.add_argument(
+        "--agents",
+        type=int,
+        default=None,
+        help="cars of a multi-agent task, trained with one shared policy",
+    )
     tr.add_argument(
         "--steps", type=int, default=run_defaults.DEFAULT_STEPS, help="environment steps"
     )

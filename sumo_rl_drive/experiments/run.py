@@ -20,7 +20,15 @@ from typing import Any, Literal
 
 import gymnasium as gym
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, NonNegativeInt, PositiveInt, field_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    NonNegativeInt,
+    PositiveInt,
+    field_validator,
+    model_validator,
+)
 
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.envs import ENVS
@@ -52,6 +60,7 @@ from sumo_rl_drive.experiments.runfiles import (
     split_rows_after,
 )
 from sumo_rl_drive.experiments.runfiles import write_json as _write_json
+from sumo_rl_drive.multiagent import MULTIAGENT_ENVS, SINGLE_AGENT_TASK
 
 DEFAULT_TASK = "LaneKeeping-v0"
 """Task of the main job (``make train``)."""
@@ -122,12 +131,38 @@ class RunSpec(BaseModel):
         ),
     )
 
+    agents: PositiveInt | None = Field(
+        default=None,
+        description=(
+            "learning cars of a multi-agent task, trained with one shared policy (required "
+            "for a multi-agent task, refused for a single-agent one)"
+        ),
+    )
+
     @field_validator("task")
     @classmethod
     def _check_task(cls, value: str) -> str:
-        if value not in ENVS:
-            raise ValueError(f"unknown task {value!r}; known tasks: {', '.join(ENVS)}")
+        if value not in ENVS and value not in MULTIAGENT_ENVS:
+            known = ", ".join([*ENVS, *MULTIAGENT_ENVS])
+            raise ValueError(f"unknown task {value!r}; known tasks: {known}")
         return value
+
+    @model_validator(mode="after")
+    def _check_agents(self) -> RunSpec:
+        if self.task in MULTIAGENT_ENVS:
+            if self.agents is None:
+                raise ValueError(f"{self.task} is a multi-agent task: give the number of cars")
+            if self.n_envs != 1:
+                raise ValueError("a multi-agent task trains in one env (its cars are the slots)")
+        elif self.agents is not None:
+            raise ValueError(f"{self.task} is a single-agent task: it takes no number of cars")
+        return self
+
+    @property
+    def hyperparameter_task(self) -> str:
+        """The task whose hyperparameter files the run uses (a multi-agent task: the
+        single-agent task it is built from)."""
+        return SINGLE_AGENT_TASK.get(self.task, self.task)
 
     @field_validator("algo")
     @classmethod
@@ -139,7 +174,7 @@ class RunSpec(BaseModel):
     def hyperparameters(self) -> OffPolicyConfig:
         """The file's hyperparameters with the overrides applied (validated)."""
         return resolve_hyperparameters(
-            self.task, self.algo, self.overrides, self.hyperparameter_root
+            self.hyperparameter_task, self.algo, self.overrides, self.hyperparameter_root
         )
 
     def folder(self, out: str | os.PathLike[str]) -> Path:
@@ -269,7 +304,7 @@ def _settings(spec: RunSpec, config: OffPolicyConfig) -> dict[str, Any]:
     return {
         "run": spec.model_dump(mode="json"),
         "hyperparameter_file": str(
-            hyperparameter_path(spec.task, spec.algo, spec.hyperparameter_root)
+            hyperparameter_path(spec.hyperparameter_task, spec.algo, spec.hyperparameter_root)
         ),
         "hyperparameters": config.model_dump(mode="json"),
         "eval_seeds": list(eval_seeds(spec.eval_episodes)),
@@ -400,8 +435,20 @@ def _train(
     from sumo_rl_drive.experiments.callbacks import RunRecorder
 
     seeds = eval_seeds(spec.eval_episodes)
-    env = make_train_env(spec.task, config.action_type, spec.n_envs, spec.sim_isolation)
-    eval_env = make_eval_env(spec.task, config.action_type)
+    evaluate: Callable[[Any], EvalResult]
+    env: Any
+    eval_env: Any
+    if spec.agents is not None:
+        from sumo_rl_drive.multiagent import training as ma
+
+        env, eval_env, evaluate = ma.train_and_eval_envs(spec, config.action_type, seeds)
+    else:
+        env = make_train_env(spec.task, config.action_type, spec.n_envs, spec.sim_isolation)
+        eval_env = make_eval_env(spec.task, config.action_type)
+
+        def evaluate(m: Any) -> EvalResult:
+            return evaluate_model(m, spec.task, seeds, env=eval_env)
+
     try:
         if state is None:
             model = build_model(
@@ -427,7 +474,7 @@ def _train(
             paths,
             total_steps=spec.steps,
             eval_every=spec.eval_every,
-            evaluate=lambda m: evaluate_model(m, spec.task, seeds, env=eval_env),
+            evaluate=evaluate,
             resume=state,
             progress=progress,
             keep_all=spec.keep_checkpoints == "all",
@@ -448,7 +495,13 @@ def _train(
     finally:
         env.close()
         eval_env.close()
-    baseline = evaluate_baseline(spec.task, seeds) if spec.baseline else None
+    baseline = None
+    if spec.baseline and spec.agents is not None:
+        from sumo_rl_drive.multiagent import training as ma
+
+        baseline = ma.baseline_of(spec, seeds)
+    elif spec.baseline:
+        baseline = evaluate_baseline(spec.task, seeds)
     return _write_result(paths, spec, wall, baseline)
 
 

@@ -30,6 +30,13 @@ MULTIAGENT_ENVS: dict[str, str] = {
     ),
 }
 
+# multi-agent task -> the single-agent task it is built from (its hyperparameter files, its
+# baseline controller, its bench comparison)
+SINGLE_AGENT_TASK: dict[str, str] = {
+    "MultiAgentAdaptiveCombinedControl-v0": "AdaptiveCombinedControl-v0",
+    "MultiAgentAdaptiveNavigation-v0": "AdaptiveNavigation-v0",
+}
+
 
 def parallel_env(task: str, n_agents: int = 2, **kwargs: Any) -> Any:
     """The multi-agent task ``task`` (an id of :data:`MULTIAGENT_ENVS`) as a PettingZoo
@@ -48,4 +55,4 @@ def env(task: str, n_agents: int = 2, **kwargs: Any) -> Any:
     return parallel_to_aec(parallel_env(task, n_agents, **kwargs))
 
 
-__all__ = ["MULTIAGENT_ENVS", "env", "parallel_env"]
+__all__ = ["MULTIAGENT_ENVS", "SINGLE_AGENT_TASK", "env", "parallel_env"]

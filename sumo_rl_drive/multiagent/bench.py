@@ -1,7 +1,9 @@
 """``sumo-rl-drive bench --multiagent``: agent-steps per second of the multi-agent tasks for
 several numbers of cars, beside the single-agent task each is built from, in one run.
 
-Random actions, one process (SUMO in this process), resets timed apart. An agent-step is one
+Random actions (or, with ``policy="baseline"``, every car driven by its classical controller,
+whose own time is not counted: cars then stay on the road, so N cars are live most of the
+time), one process (SUMO in this process), resets timed apart. An agent-step is one
 car's step; an env step with k live cars is k agent-steps. Cars that end leave the episode,
 so the mean number of live cars per step is below N: it is reported beside each row.
 """
@@ -10,15 +12,12 @@ from __future__ import annotations
 
 import time
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
-# multi-agent task -> the single-agent task it is built from
-PAIRS: dict[str, str] = {
-    "MultiAgentAdaptiveCombinedControl-v0": "AdaptiveCombinedControl-v0",
-    "MultiAgentAdaptiveNavigation-v0": "AdaptiveNavigation-v0",
-}
+from sumo_rl_drive.multiagent import SINGLE_AGENT_TASK as PAIRS
+
 AGENTS = (1, 2, 4, 8, 16)
 WARMUP_STEPS = 30
 
@@ -75,27 +74,56 @@ def _single_env(task: str) -> Any:
     return FrameStack(env, config.frame_stack) if config.frame_stack > 1 else env
 
 
-def bench_single(task: str, agent_steps: int, seed: int = 0) -> AgentStepRow:
-    """``agent_steps`` steps of a single-agent env (see :func:`_single_env`)."""
+Policy = Literal["random", "baseline"]
+
+
+DRIVERS = {"random": "random actions", "baseline": "baseline controllers"}
+
+
+def _controller(task: str) -> Any:
+    from sumo_rl_drive.baselines import make_baseline
+
+    return make_baseline(PAIRS.get(task, task))
+
+
+def bench_single(
+    task: str, agent_steps: int, seed: int = 0, policy: Policy = "random"
+) -> AgentStepRow:
+    """``agent_steps`` steps of a single-agent env (see :func:`_single_env`), driven by
+    uniform random actions or by the task's baseline controller (its time not counted)."""
     env = _single_env(task)
+    rng = np.random.default_rng(seed)
+    base = env.unwrapped
+    controller = _controller(task) if policy == "baseline" else None
+    space = env.action_space
+
+    def reset(s: int | None = None) -> None:
+        env.reset(seed=s)
+        if controller is not None:
+            controller.reset(base)
+
+    def action() -> Any:
+        if controller is not None:
+            return controller.act(base)
+        return rng.uniform(space.low, space.high).astype(np.float32)
+
     try:
-        env.action_space.seed(seed)
-        env.reset(seed=seed + 1)
+        reset(seed + 1)
         for _ in range(WARMUP_STEPS):
-            *_, term, trunc, _ = env.step(env.action_space.sample())
+            *_, term, trunc, _ = env.step(action())
             if term or trunc:
-                env.reset()
+                reset()
         t = time.perf_counter()
-        env.reset(seed=seed)
+        reset(seed)
         reset_s, resets, step_s = time.perf_counter() - t, 1, 0.0
         for _ in range(agent_steps):
-            action = env.action_space.sample()
+            act = action()
             t = time.perf_counter()
-            *_, term, trunc, _ = env.step(action)
+            *_, term, trunc, _ = env.step(act)
             step_s += time.perf_counter() - t
             if term or trunc:
                 t = time.perf_counter()
-                env.reset()
+                reset()
                 reset_s += time.perf_counter() - t
                 resets += 1
     finally:
@@ -103,14 +131,27 @@ def bench_single(task: str, agent_steps: int, seed: int = 0) -> AgentStepRow:
     return AgentStepRow(task, 0, agent_steps, agent_steps, step_s, resets, reset_s)
 
 
-def bench_multi(task: str, n: int, agent_steps: int, seed: int = 0) -> AgentStepRow:
-    """``n`` cars of the multi-agent ``task`` until ``agent_steps`` agent-steps are taken."""
+def bench_multi(
+    task: str, n: int, agent_steps: int, seed: int = 0, policy: Policy = "random"
+) -> AgentStepRow:
+    """``n`` cars of the multi-agent ``task`` until ``agent_steps`` agent-steps are taken,
+    driven by uniform random actions or each by its baseline controller (not timed)."""
     from sumo_rl_drive.multiagent import parallel_env
 
     env: Any = parallel_env(task, n_agents=n, sim_isolation="inprocess")
     rng = np.random.default_rng(seed)
+    controllers = (
+        {a: _controller(task) for a in env.possible_agents} if policy == "baseline" else {}
+    )
+
+    def reset(s: int | None = None) -> None:
+        env.reset(seed=s)
+        for a, c in controllers.items():
+            c.reset(env.cars[a])
 
     def actions() -> dict[str, Any]:
+        if controllers:
+            return {a: controllers[a].act(env.cars[a]) for a in env.agents}
         out = {}
         for a in env.agents:
             space = env.action_space(a)
@@ -118,13 +159,13 @@ def bench_multi(task: str, n: int, agent_steps: int, seed: int = 0) -> AgentStep
         return out
 
     try:
-        env.reset(seed=seed + 1)
+        reset(seed + 1)
         for _ in range(WARMUP_STEPS):
             env.step(actions())
             if not env.agents:
-                env.reset()
+                reset()
         t = time.perf_counter()
-        env.reset(seed=seed)
+        reset(seed)
         reset_s, resets, step_s, taken, env_steps = time.perf_counter() - t, 1, 0.0, 0, 0
         while taken < agent_steps:
             acts = actions()
@@ -135,7 +176,7 @@ def bench_multi(task: str, n: int, agent_steps: int, seed: int = 0) -> AgentStep
             env_steps += 1
             if not env.agents:
                 t = time.perf_counter()
-                env.reset()
+                reset()
                 reset_s += time.perf_counter() - t
                 resets += 1
     finally:
@@ -149,6 +190,7 @@ def bench_multiagent(
     agent_steps: int = 3000,
     seed: int = 0,
     rounds: int = 1,
+    policy: Policy = "random",
 ) -> list[AgentStepRow]:
     """Per multi-agent task: its single-agent task, a single-agent env on its scenario, then
     each number of cars; ``rounds`` times interleaved (round r seeded ``seed + r``), the row
@@ -160,9 +202,9 @@ def bench_multiagent(
     for r in range(rounds):
         for task, n in plan:
             row = (
-                bench_single(task, agent_steps, seed + r)
+                bench_single(task, agent_steps, seed + r, policy)
                 if n == 0
-                else bench_multi(task, n, agent_steps, seed + r)
+                else bench_multi(task, n, agent_steps, seed + r, policy)
             )
             measured[(task, n)].append(row)
     return [
@@ -170,14 +212,14 @@ def bench_multiagent(
     ]
 
 
-def print_rows(rows: list[AgentStepRow], console: Any) -> None:
+def print_rows(rows: list[AgentStepRow], console: Any, policy: Policy = "random") -> None:
     """The table of ``bench --multiagent``: per multi-agent task, the single-agent task, a
     single-agent env on the multi-agent scenario ("single, same scenario") and each N; "×"
     is the cost per agent-step over that of the single-agent env on the same scenario."""
     from rich.table import Table
 
     t = Table(
-        title="agent-steps per second, random actions (one process; resets timed apart); "
+        title=f"agent-steps per second, {DRIVERS[policy]} (one process; resets timed apart); "
         "×: cost per agent-step ÷ a single-agent env's on the same scenario"
     )
     for col in (
