@@ -14,12 +14,18 @@ from sumo_rl_drive.vehicle.collision import CollisionKind
 def junction_info(report: EgoReport | None, state: DrivingState) -> dict[str, Any]:
     """``right_of_way``: whether the ego has (approaching) or had when it entered (inside) the
     right of way at its current or next junction within 50 m, None without one (or unknown);
-    ``collision_fault``: on a collision with a vehicle, "ego", "other" or "unclear" (see
+    ``collision_fault``: on a collision with a vehicle (another learning car too), "ego",
+    "other" or "unclear" (see
     :func:`~sumo_rl_drive.sim.junctions.collision_fault`), else None."""
     view = report.junction if report is not None else None
     fault = None
     other = state.collision.other
-    if report is not None and other is not None and state.collision.kind is CollisionKind.VEHICLE:
+    kind = state.collision.kind
+    if (
+        report is not None
+        and other is not None
+        and kind in (CollisionKind.VEHICLE, CollisionKind.EGO)
+    ):
         n = report.neighbours
         other_speed = float(n.speed[n.ids.index(other)]) if other in n.ids else None
         fault = collision_fault(view, other, max(state.vehicle.speed, 0.0), other_speed)

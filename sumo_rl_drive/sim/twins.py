@@ -238,6 +238,7 @@ class EgoTwins:
         if obstacles is not None:
             obstacles.remove_all()
         self.neighbours.forget(vid)
+        self._watches.pop(vid, None)
         try:
             self.api.vehicle.remove(vid)
         except self.api.TraCIException:
