@@ -256,15 +256,17 @@ def _make_env_fn(
 def make_train_env(
     task: str, action_type: str, n_envs: int, sim_isolation: Isolation = "auto"
 ) -> Any:
-    """The training VecEnv: one env in this process, or ``n_envs`` in subprocesses (libsumo
-    runs one simulation per process), each wrapped in SB3's ``Monitor``; ``sim_isolation`` is
-    passed to every env."""
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+    """The training VecEnv: one env in this process, or ``n_envs`` made by
+    :func:`~sumo_rl_drive.vec_env.make_vec_env` (worker processes, a block of envs stepped
+    per message, observations in shared memory), each wrapped in SB3's ``Monitor``;
+    ``sim_isolation`` is passed to every env."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
 
-    fns = [_make_env_fn(task, action_type, sim_isolation) for _ in range(n_envs)]
+    from sumo_rl_drive.vec_env import make_vec_env
+
     if n_envs == 1:
-        return DummyVecEnv(fns)
-    return SubprocVecEnv(fns)
+        return DummyVecEnv([_make_env_fn(task, action_type, sim_isolation)])
+    return make_vec_env(task, n_envs, action_type=action_type, sim_isolation=sim_isolation)
 
 
 def _check_device(device: str) -> None:

@@ -360,3 +360,20 @@ def test_keep_only_the_last_checkpoint(tmp_path: Path) -> None:
     spec = RunSpec(task="CruiseControl-v0", algo="dqn", keep_checkpoints="last")
     assert train_args(spec, tmp_path)[-4:] == ["--keep-checkpoints", "last", "--resume",
                                               "--no-progress"]  # fmt: skip
+
+
+def test_several_envs_train_through_make_vec_env(tmp_path: Path) -> None:
+    from sumo_rl_drive.experiments.run import make_train_env
+    from sumo_rl_drive.vec_env import BatchedVecEnv
+
+    vec = make_train_env("LaneKeeping-v0", "continuous", 2)
+    try:
+        assert isinstance(vec, BatchedVecEnv) and vec.num_envs == 2
+    finally:
+        vec.close()
+    spec = RunSpec(task="LaneKeeping-v0", algo="sac", steps=300, eval_every=300, n_envs=2,
+                   eval_episodes=1, baseline=False,
+                   overrides={"learning_starts": 100, "batch_size": 16, "buffer_size": 1000,
+                              "policy_kwargs": {"net_arch": [32]}})  # fmt: skip
+    result = train_run(spec, tmp_path, progress=False)
+    assert result.final["env_steps"] == 300

@@ -1,0 +1,80 @@
+"""make_vec_env: envs in worker processes, stepped a block per message, observations in shared
+memory; the same results as the same envs stepped one by one in a DummyVecEnv."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv
+
+from sumo_rl_drive.errors import ConfigError
+from sumo_rl_drive.vec_env import BatchedVecEnv, make_one, make_vec_env
+
+
+def _bytes(obs: Any) -> bytes:
+    if isinstance(obs, dict):
+        return b"".join(np.asarray(obs[k]).tobytes() for k in sorted(obs))
+    return np.asarray(obs).tobytes()
+
+
+def _rollout(vec: Any, steps: int) -> list[bytes]:
+    """Seeded random actions; what every step returns, as bytes (infos' episode records and
+    final observations included)."""
+    vec.seed(5)
+    obs = vec.reset()
+    rng = np.random.default_rng(0)
+    space = vec.action_space
+    out = []
+    for _ in range(steps):
+        actions = np.stack(
+            [rng.uniform(space.low, space.high).astype(space.dtype) for _ in range(vec.num_envs)]
+        )
+        obs, rewards, dones, infos = vec.step(actions)
+        ends = [
+            _bytes(info["terminal_observation"]) + repr(info["episode"]["r"]).encode()
+            for info in infos
+            if "terminal_observation" in info
+        ]
+        out.append(_bytes(obs) + rewards.tobytes() + dones.tobytes())
+        out.extend(ends)
+    return out
+
+
+@pytest.mark.parametrize(
+    ("task", "n_envs", "n_workers", "steps"),
+    [
+        ("LaneKeeping-v0", 4, 2, 200),  # no other road users: two envs per worker
+        ("LaneKeepingPixels-v0", 3, 2, 100),  # pixels, blocks of two and one
+        ("AdaptiveCruiseControl-v0", 2, None, 150),  # a SUMO twin: one env per worker
+    ],
+)
+def test_same_results_as_the_envs_one_by_one(
+    task: str, n_envs: int, n_workers: int | None, steps: int
+) -> None:
+    vec = make_vec_env(task, n_envs, n_workers=n_workers)
+    try:
+        assert isinstance(vec, BatchedVecEnv)
+        assert sum(len(b) for b in vec.blocks) == n_envs
+        batched = _rollout(vec, steps)
+        assert vec.env_is_wrapped(Monitor) == [True] * n_envs
+        assert vec.get_attr("spec")[0].id == f"sumo_rl_drive/{task}"
+    finally:
+        vec.close()
+    one_by_one = DummyVecEnv([lambda: make_one(task, {}, True) for _ in range(n_envs)])
+    try:
+        assert _rollout(one_by_one, steps) == batched
+    finally:
+        one_by_one.close()
+
+
+def test_no_workers_keeps_the_envs_here_and_bad_counts_are_refused() -> None:
+    vec = make_vec_env("LaneKeeping-v0", 2, n_workers=0)
+    assert isinstance(vec, DummyVecEnv)
+    vec.close()
+    with pytest.raises(ConfigError, match="n_envs must be >= 1"):
+        make_vec_env("LaneKeeping-v0", 0)
+    with pytest.raises(ConfigError, match="n_workers must be >= 0"):
+        make_vec_env("LaneKeeping-v0", 2, n_workers=-1)
