@@ -4,8 +4,9 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.setup-stamp
-# dev: tests and linters; video: mp4 recording; plots: reports (rliable); scale: studies on Ray
-EXTRAS ?= dev,video,plots,scale
+# dev: tests and linters; video: mp4 recording; plots: reports (rliable); scale: studies on Ray;
+# zoo: rl-zoo3 and Optuna (sumo-rl-drive zoo)
+EXTRAS ?= dev,video,plots,scale,zoo
 
 .PHONY: setup test train lint format bench networks overviews clean
 

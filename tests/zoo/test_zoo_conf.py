@@ -144,3 +144,25 @@ def test_rl_zoo3_builds_the_model_our_file_gives(algo: str, tmp_path: Path) -> N
         # what the zoo file leaves out is the class's default, as our model's value
         for key, value in kwargs.items():
             assert defaults[key] == value, f"{where}: {key} = {value}, {cls.__name__} default"
+
+
+def test_the_evaluation_env_takes_the_files_env_kwargs(tmp_path: Path) -> None:
+    from sumo_rl_drive.zoo.manager import ExperimentManager as OurManager
+
+    for cli_eval_kwargs in (None, {"max_episode_steps": 30}):
+        manager = OurManager(
+            argparse.Namespace(),
+            "iqn",
+            f"{NAMESPACE}/CruiseControl-v0",
+            str(tmp_path),
+            eval_env_kwargs=cli_eval_kwargs,
+            config=str(zoo_conf_path("iqn")),
+        )
+        hyperparams, _ = manager.read_hyperparameters()
+        manager._preprocess_hyperparams(hyperparams)
+        assert manager.eval_env_kwargs == {"action_type": "discrete", **(cli_eval_kwargs or {})}
+        env = manager.create_envs(1, eval_env=True)  # no SUMO until the first reset
+        try:
+            assert isinstance(env.action_space, gym.spaces.Discrete)
+        finally:
+            env.close()
