@@ -399,7 +399,11 @@ def _add_study_parser(sub: Any) -> None:
         "study",
         help="the runs of a study file, each its own process (local workers or Ray Tune)",
     )
-    st.add_argument("spec", help="study file (YAML), e.g. train/studies/smoke.yaml")
+    st.add_argument(
+        "spec",
+        help="study file (YAML), e.g. train/studies/smoke.yaml; where no such file exists, the "
+        "package's own study of that name (train/studies/), in any folder",
+    )
     st.add_argument(
         "--workers", type=int,
         help="runs at once (default 1; with --ray: the local Ray's CPUs are workers x cpus)",
@@ -527,6 +531,7 @@ def _add_zoo_parser(sub: Any) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from sumo_rl_drive.envs import ENVS
     from sumo_rl_drive.sim import BUNDLED_MAPS
 
     maps = list(BUNDLED_MAPS)
@@ -550,19 +555,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--tasks",
         nargs="*",
-        default=[
-            "CruiseControl-v0",
-            "AdaptiveCruiseControl-v0",
-            "LaneKeeping-v0",
-            "LaneKeepingPixels-v0",
-            "CombinedControl-v0",
-            "CombinedControlPixels-v0",
-            "AdaptiveCombinedControl-v0",
-            "AdaptiveCombinedControlPixels-v0",
-            "ObstacleAvoidance-v0",
-            "Navigation-v0",
-            "AdaptiveNavigation-v0",
-        ],
+        default=list(ENVS),
         help="registered tasks to time (none: skip)",
     )
     bench.add_argument("--resets", type=int, default=30)

@@ -22,6 +22,8 @@ from typing import Any
 
 import yaml
 
+from sumo_rl_drive.envs import ENVS
+
 HERE = Path(__file__).resolve().parent
 T41 = "table 4.1"
 IMAGE_BYTES = 84 * 84  # one uint8 image channel [bytes]
@@ -45,20 +47,25 @@ class Task:
 
 
 _SPANS = "empty cell read as continuing {}"
-TASKS: dict[str, Task] = {
-    "CruiseControl-v0": Task("CC", 0, 10_000, "", 0.1, 256),
-    "AdaptiveCruiseControl-v0": Task("CCA", 0, 10_000, _SPANS.format("CC"), 0.1, 256),
-    "LaneKeeping-v0": Task("LK", 0, 2_000, "", 0.1, 256),
-    "LaneKeepingPixels-v0": Task("LK-PIX", 1, 3_000, "", 0.1, 256),
-    "CombinedControl-v0": Task("CB", 0, 3_000, _SPANS.format("LK-PIX"), 0.15, 256),
-    "CombinedControlPixels-v0": Task("CB-PIX", 1, 3_000, _SPANS.format("LK-PIX"), 0.15, 256),
-    "AdaptiveCombinedControl-v0": Task("CBA", 0, 12_000, "", 0.15, 256),
-    "AdaptiveCombinedControlPixels-v0": Task("CBA-PIX", 3, 18_000, "", 0.15, 256),
-    "ObstacleAvoidance-v0": Task("OA", 1, 18_000, _SPANS.format("CBA-PIX"), 0.15, 256),
-    "Navigation-v0": Task("NAV", 1, 30_000, "", 0.15, 512),
-    "AdaptiveNavigation-v0": Task("NAVA", 3, 30_000, _SPANS.format("NAV"), 0.15, 512),
+_BY_ENV_CLASS: dict[str, Task] = {
+    "CruiseControlEnv": Task("CC", 0, 10_000, "", 0.1, 256),
+    "AdaptiveCruiseControlEnv": Task("CCA", 0, 10_000, _SPANS.format("CC"), 0.1, 256),
+    "LaneKeepingEnv": Task("LK", 0, 2_000, "", 0.1, 256),
+    "LaneKeepingPixelsEnv": Task("LK-PIX", 1, 3_000, "", 0.1, 256),
+    "CombinedControlEnv": Task("CB", 0, 3_000, _SPANS.format("LK-PIX"), 0.15, 256),
+    "CombinedControlPixelsEnv": Task("CB-PIX", 1, 3_000, _SPANS.format("LK-PIX"), 0.15, 256),
+    "AdaptiveCombinedControlEnv": Task("CBA", 0, 12_000, "", 0.15, 256),
+    "AdaptiveCombinedControlPixelsEnv": Task("CBA-PIX", 3, 18_000, "", 0.15, 256),
+    "ObstacleAvoidanceEnv": Task("OA", 1, 18_000, _SPANS.format("CBA-PIX"), 0.15, 256),
+    "NavigationEnv": Task("NAV", 1, 30_000, "", 0.15, 512),
+    "AdaptiveNavigationEnv": Task("NAVA", 3, 30_000, _SPANS.format("NAV"), 0.15, 512),
 }
-"""The eleven tasks (``sumo_rl_drive.envs.ENVS``) with their table 4.1 columns."""
+"""The table 4.1 column of each env class (the class name of its ``ENVS`` entry)."""
+
+TASKS: dict[str, Task] = {
+    task: _BY_ENV_CLASS[path.rpartition(":")[2]] for task, path in ENVS.items()
+}
+"""The eleven tasks (``sumo_rl_drive.envs.ENVS``, the one list of task ids) with their columns."""
 
 PIXEL_BUFFER_SIZE = 100_000
 """Replay capacity of the pixel tasks [transitions] (SB3's default 1e6 would need 13-40 GiB)."""

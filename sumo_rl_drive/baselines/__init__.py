@@ -18,6 +18,7 @@ from sumo_rl_drive.baselines.tasks import (
     NavigationBaseline,
     ObstacleAvoidanceBaseline,
 )
+from sumo_rl_drive.envs import ENVS
 from sumo_rl_drive.errors import ConfigError
 
 
@@ -29,19 +30,26 @@ class Baseline(Protocol):
     def act(self, env: Any) -> np.ndarray: ...
 
 
-BASELINES: dict[str, type[Any]] = {
-    "CruiseControl-v0": CruiseControlBaseline,
-    "AdaptiveCruiseControl-v0": AdaptiveCruiseControlBaseline,
-    "LaneKeeping-v0": LaneKeepingBaseline,
-    "LaneKeepingPixels-v0": LaneKeepingBaseline,
-    "CombinedControl-v0": CombinedControlBaseline,
-    "CombinedControlPixels-v0": CombinedControlBaseline,
-    "AdaptiveCombinedControl-v0": AdaptiveCombinedControlBaseline,
-    "AdaptiveCombinedControlPixels-v0": AdaptiveCombinedControlBaseline,
-    "ObstacleAvoidance-v0": ObstacleAvoidanceBaseline,
-    "Navigation-v0": NavigationBaseline,
-    "AdaptiveNavigation-v0": NavigationBaseline,
+_BY_ENV_CLASS: dict[str, type[Any]] = {
+    "CruiseControlEnv": CruiseControlBaseline,
+    "AdaptiveCruiseControlEnv": AdaptiveCruiseControlBaseline,
+    "LaneKeepingEnv": LaneKeepingBaseline,
+    "LaneKeepingPixelsEnv": LaneKeepingBaseline,
+    "CombinedControlEnv": CombinedControlBaseline,
+    "CombinedControlPixelsEnv": CombinedControlBaseline,
+    "AdaptiveCombinedControlEnv": AdaptiveCombinedControlBaseline,
+    "AdaptiveCombinedControlPixelsEnv": AdaptiveCombinedControlBaseline,
+    "ObstacleAvoidanceEnv": ObstacleAvoidanceBaseline,
+    "NavigationEnv": NavigationBaseline,
+    "AdaptiveNavigationEnv": NavigationBaseline,
 }
+"""The controller of each env class (the class name of its :data:`~sumo_rl_drive.envs.ENVS`
+entry)."""
+
+BASELINES: dict[str, type[Any]] = {
+    task: _BY_ENV_CLASS[path.rpartition(":")[2]] for task, path in ENVS.items()
+}
+"""Task id -> its reference controller, for every task of :data:`sumo_rl_drive.envs.ENVS`."""
 
 
 def make_baseline(task: str) -> Baseline:

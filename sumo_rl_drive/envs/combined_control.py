@@ -35,8 +35,6 @@ class CombinedControlEnv(TaskEnv):
     - v0: first version.
     """
 
-    TASK = "CombinedControl-v0"
-
 
 class CombinedControlPixelsEnv(TaskEnv):
     """Combined control from pixels.
@@ -63,8 +61,6 @@ class CombinedControlPixelsEnv(TaskEnv):
     ## Version History
     - v0: first version.
     """
-
-    TASK = "CombinedControlPixels-v0"
 
 
 class AdaptiveCombinedControlEnv(TaskEnv):
@@ -95,8 +91,6 @@ class AdaptiveCombinedControlEnv(TaskEnv):
     - v0: first version.
     """
 
-    TASK = "AdaptiveCombinedControl-v0"
-
 
 class AdaptiveCombinedControlPixelsEnv(TaskEnv):
     """Adaptive combined control from 3 stacked frames.
@@ -124,5 +118,3 @@ class AdaptiveCombinedControlPixelsEnv(TaskEnv):
     ## Version History
     - v0: first version.
     """
-
-    TASK = "AdaptiveCombinedControlPixels-v0"

@@ -37,8 +37,6 @@ class CruiseControlEnv(TaskEnv):
     - v0: first version.
     """
 
-    TASK = "CruiseControl-v0"
-
 
 class AdaptiveCruiseControlEnv(TaskEnv):
     """Cruise control behind a front vehicle that may be there and changes its speed.
@@ -69,5 +67,3 @@ class AdaptiveCruiseControlEnv(TaskEnv):
     ## Version History
     - v0: first version.
     """
-
-    TASK = "AdaptiveCruiseControl-v0"

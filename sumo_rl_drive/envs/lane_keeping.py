@@ -42,8 +42,6 @@ class LaneKeepingEnv(TaskEnv):
     - v0: first version.
     """
 
-    TASK = "LaneKeeping-v0"
-
 
 class LaneKeepingPixelsEnv(LaneKeepingEnv):
     """Lane keeping from pixels: LaneKeeping-v0 with the top-down view.
@@ -72,5 +70,3 @@ class LaneKeepingPixelsEnv(LaneKeepingEnv):
     ## Version History
     - v0: first version.
     """
-
-    TASK = "LaneKeepingPixels-v0"

@@ -40,8 +40,6 @@ class NavigationEnv(TaskEnv):
     - v0: first version.
     """
 
-    TASK = "Navigation-v0"
-
 
 class AdaptiveNavigationEnv(TaskEnv):
     """Navigation among SUMO traffic on the whole map, from 3 stacked frames.
@@ -70,5 +68,3 @@ class AdaptiveNavigationEnv(TaskEnv):
     ## Version History
     - v0: first version.
     """
-
-    TASK = "AdaptiveNavigation-v0"

@@ -37,5 +37,3 @@ class ObstacleAvoidanceEnv(TaskEnv):
     ## Version History
     - v0: first version.
     """
-
-    TASK = "ObstacleAvoidance-v0"

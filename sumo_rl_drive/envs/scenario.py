@@ -13,6 +13,7 @@ from sumo_rl_drive.config_files import read_mapping
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.spawn import SpawnError, resolve_spawns
 from sumo_rl_drive.errors import SumoRlDriveError
+from sumo_rl_drive.resources import data_dir
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim.errors import NetworkFileError, UnknownIdError
 from sumo_rl_drive.sim.netfile import resolve_network
@@ -24,11 +25,12 @@ class ScenarioError(SumoRlDriveError, ValueError):
 
 
 def scenarios_dir() -> Path:
-    """The folder of the bundled scenario files (``$SUMO_RL_DRIVE_SCENARIOS`` overrides it)."""
+    """The folder of the bundled scenario files, in the installed package (``scenarios/`` in a
+    checkout; ``$SUMO_RL_DRIVE_SCENARIOS`` overrides it)."""
     env = os.environ.get("SUMO_RL_DRIVE_SCENARIOS")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2] / "scenarios"
+    return data_dir("scenarios")
 
 
 def scenario_path(task: str) -> Path:

@@ -6,13 +6,14 @@ import os
 from pathlib import Path
 from typing import Any, ClassVar
 
+from sumo_rl_drive.envs import ENVS
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.core import DrivingEnv, Isolation
 from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
 
 
 class TaskEnv(DrivingEnv):
-    """A registered task: ``TASK`` names its bundled scenario file.
+    """A registered task: ``TASK`` (its id) names its bundled scenario file.
 
     Args:
         action_type: "continuous" (Box) or "discrete" (relative control).
@@ -27,6 +28,13 @@ class TaskEnv(DrivingEnv):
     """
 
     TASK: ClassVar[str] = ""
+    """The task id: the key of :data:`sumo_rl_drive.envs.ENVS` whose entry names this class (a
+    subclass named there by no entry keeps its base's id)."""
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        entry = f"{cls.__module__}:{cls.__qualname__}"
+        cls.TASK = next((task for task, path in ENVS.items() if path == entry), cls.TASK)
 
     def __init__(
         self,

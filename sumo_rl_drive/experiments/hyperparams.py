@@ -52,6 +52,7 @@ from sumo_rl_drive.experiments.algo_configs import (
     TQCConfig,
     TQCPolicyKwargs,
 )
+from sumo_rl_drive.resources import data_dir
 
 TASKS: tuple[str, ...] = tuple(ENVS)
 """The task ids that have hyperparameter files (``sumo_rl_drive.envs.ENVS``)."""
@@ -69,12 +70,12 @@ class HyperparameterFileNotFoundError(HyperparameterError, FileNotFoundError):
 
 
 def train_dir() -> Path:
-    """The folder of the hyperparameter files: ``$SUMO_RL_DRIVE_TRAIN_DIR`` or the repository's
-    ``train/``."""
+    """The folder of the hyperparameter files: ``$SUMO_RL_DRIVE_TRAIN_DIR`` or the installed
+    package's (``train/`` in a checkout)."""
     env = os.environ.get(TRAIN_DIR_ENV)
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2] / "train"
+    return data_dir("train")
 
 
 @dataclass(frozen=True)

@@ -47,6 +47,7 @@ from sumo_rl_drive.experiments.hyperparams import (
     HyperparameterError,
     _merge,
     resolve_hyperparameters,
+    train_dir,
 )
 from sumo_rl_drive.experiments.run import (
     DEFAULT_EVAL_EPISODES,
@@ -304,8 +305,30 @@ def validate_study(data: object, source: str = "study") -> StudySpec:
     return spec
 
 
+def bundled_studies() -> dict[str, Path]:
+    """The study files the package carries (``train/studies/``), by name: smoke, cpu, ..."""
+    folder = train_dir() / "studies"
+    return {p.stem: p for p in sorted(folder.glob("*.yaml"))} if folder.is_dir() else {}
+
+
+def study_path(path: str | os.PathLike[str]) -> Path:
+    """``path`` if it exists; otherwise the bundled study it names, so that the documented
+    ``train/studies/smoke.yaml`` (or ``smoke``) works in any folder and in an installed
+    package. A path that names neither is returned as given (reading it reports it missing)."""
+    given = Path(path)
+    if given.exists():
+        return given
+    parts = given.parts
+    bundled = bundled_studies()
+    if len(parts) == 1 and given.suffix in ("", ".yaml") and given.stem in bundled:
+        return bundled[given.stem]
+    if parts[:2] == ("train", "studies") and len(parts) == 3 and given.stem in bundled:
+        return bundled[given.stem]
+    return given
+
+
 def load_study(path: str | os.PathLike[str]) -> StudySpec:
-    """Read and validate a study file.
+    """Read and validate a study file (a path, or a bundled study's name: :func:`study_path`).
 
     Raises:
         StudyFileNotFoundError: the file does not exist.
@@ -313,7 +336,7 @@ def load_study(path: str | os.PathLike[str]) -> StudySpec:
             listed), an unknown task or algorithm (the known ones are listed), or overrides that
             do not resolve for some (task, algo) pair.
     """
-    file = Path(path)
+    file = study_path(path)
     data = read_mapping(file, StudyError, "study", "study settings", StudyFileNotFoundError)
     return validate_study(data, str(file))
 
@@ -400,12 +423,14 @@ __all__ = [
     "StudyError",
     "StudyFileNotFoundError",
     "StudySpec",
+    "bundled_studies",
     "flatten_overrides",
     "is_finished",
     "load_study",
     "log_path",
     "run_label",
     "study_dir",
+    "study_path",
     "train_args",
     "train_command",
     "validate_study",

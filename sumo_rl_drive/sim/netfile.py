@@ -13,6 +13,7 @@ from typing import Any
 from xml.etree import ElementTree
 
 from sumo_rl_drive.errors import SumoRlDriveError
+from sumo_rl_drive.resources import data_dir
 
 BUNDLED_MAPS = ("highway_eight", "long_straights", "rural_junctions")
 
@@ -22,11 +23,12 @@ class NetworkFileError(SumoRlDriveError, ValueError):
 
 
 def networks_dir() -> Path:
-    """The folder holding the bundled maps (``$SUMO_RL_DRIVE_NETWORKS`` overrides it)."""
+    """The folder holding the bundled maps, in the installed package (``networks/`` in a
+    checkout; ``$SUMO_RL_DRIVE_NETWORKS`` overrides it)."""
     env = os.environ.get("SUMO_RL_DRIVE_NETWORKS")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2] / "networks"
+    return data_dir("networks")
 
 
 def resolve_network(name_or_path: str | os.PathLike[str]) -> Path:
