@@ -28,9 +28,11 @@ test: setup
 train: setup
 	$(VENV)/bin/sumo-rl-drive train --resume
 
+# mypy checks what [tool.mypy] files names in pyproject.toml: the package and the two scripts.
 lint: setup
 	$(VENV)/bin/ruff check sumo_rl_drive tests networks/tools
 	$(VENV)/bin/ruff format --check sumo_rl_drive tests networks/tools
+	$(VENV)/bin/mypy
 
 format: setup
 	$(VENV)/bin/ruff check --fix sumo_rl_drive tests networks/tools

@@ -74,7 +74,7 @@ def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture(scope="module")
 def venv(wheel: Path, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
-    """A fresh venv with the wheel and its dependencies (removed afterwards: it is 2.3 GB)."""
+    """A fresh venv with the wheel and its dependencies (removed afterwards: 2.3 GB)."""
     root = tmp_path_factory.mktemp("venv")
     subprocess.run([sys.executable, "-m", "venv", str(root)], check=True)
     py = root / "bin" / "python"
@@ -84,7 +84,11 @@ def venv(wheel: Path, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path
         check=True, env=_clean_env(), cwd=root,
     )  # fmt: skip
     yield root
-    shutil.rmtree(root, ignore_errors=True)
+    # removing 2.3 GB of small files takes a minute on a busy disk: let it run on its own
+    subprocess.Popen(
+        ["rm", "-rf", str(root)],
+        start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )  # fmt: skip
 
 
 def test_wheel_carries_exactly_the_top_level_data(wheel: Path) -> None:

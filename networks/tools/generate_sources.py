@@ -14,6 +14,7 @@ It is deterministic: the same script writes byte-identical files.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
@@ -64,7 +65,7 @@ def fmt(v: float) -> str:
     return f"{v:.2f}"
 
 
-def shape_attr(points: list[tuple[float, ...]]) -> str:
+def shape_attr(points: Sequence[tuple[float, ...]]) -> str:
     return " ".join(",".join(fmt(c) for c in p) for p in points)
 
 
@@ -107,7 +108,7 @@ class PlainNet:
         frm: str,
         to: str,
         etype: str,
-        shape: list[tuple[float, ...]] | None = None,
+        shape: Sequence[tuple[float, ...]] | None = None,
         name: str | None = None,
         params: dict[str, str] | None = None,
     ) -> None:
@@ -124,12 +125,20 @@ class PlainNet:
         else:
             self.edges.append(f"    <edge {attrs}/>")
 
-    def two_way(self, eid: str, frm: str, to: str, etype: str, **kw: object) -> None:
+    def two_way(
+        self,
+        eid: str,
+        frm: str,
+        to: str,
+        etype: str,
+        shape: Sequence[tuple[float, ...]] | None = None,
+        name: str | None = None,
+        params: dict[str, str] | None = None,
+    ) -> None:
         """An edge ``eid`` from ``frm`` to ``to`` and its reverse ``-eid``."""
-        shape = kw.pop("shape", None)
-        self.edge(eid, frm, to, etype, shape=shape, **kw)  # type: ignore[arg-type]
+        self.edge(eid, frm, to, etype, shape=shape, name=name, params=params)
         rev = list(reversed(shape)) if shape else None
-        self.edge(f"-{eid}", to, frm, etype, shape=rev, **kw)  # type: ignore[arg-type]
+        self.edge(f"-{eid}", to, frm, etype, shape=rev, name=name, params=params)
 
     def write(self, options: dict[str, str], description: str) -> None:
         out = NETWORKS / self.name

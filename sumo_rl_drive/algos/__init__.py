@@ -1,4 +1,4 @@
-"""Reinforcement-learning algorithms of the platform (SPEC section 3, thesis chapter 2).
+"""Reinforcement-learning algorithms of the platform (thesis chapter 2).
 
 SB3 ships DQN, DDPG, TD3 and SAC; sb3-contrib ships QR-DQN and TQC. This package adds, on the same
 code base (policies, replay buffers, logger, callbacks, VecEnvs, save/load):

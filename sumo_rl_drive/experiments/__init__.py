@@ -3,7 +3,7 @@ reports and recordings.
 
 - :mod:`~sumo_rl_drive.experiments.hyperparams`: ``train/<task>/<algo>.yaml``, validated;
   :func:`make_model` builds any of the 88 (task, algorithm) pairs;
-- :mod:`~sumo_rl_drive.experiments.evaluation`: a policy on fixed-seed episodes (SPEC §4);
+- :mod:`~sumo_rl_drive.experiments.evaluation`: a policy on fixed-seed episodes (thesis 4.1);
 - :mod:`~sumo_rl_drive.experiments.run`: one run (:func:`train_run`), its folder
   (:mod:`~sumo_rl_drive.experiments.runfiles`), checkpoints and resume;
 - :mod:`~sumo_rl_drive.experiments.record`: pictures and videos of an episode.

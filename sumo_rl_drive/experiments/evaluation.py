@@ -1,4 +1,4 @@
-"""Evaluation (thesis 4.1): a policy on fixed-seed episodes, the metrics of SPEC §4.
+"""Evaluation (thesis 4.1): a policy on fixed-seed episodes, the metrics of docs/experiments/runs.md.
 
 Every evaluation runs one episode per seed of a fixed list (:func:`eval_seeds`) with the
 deterministic policy, and reports per episode the return, the length, whether it ended by
@@ -75,7 +75,7 @@ class EvalResult:
 
     @classmethod
     def from_episodes(cls, episodes: Sequence[EpisodeResult]) -> EvalResult:
-        """Aggregate per-episode results (SPEC §4 metrics)."""
+        """Aggregate per-episode results (the metrics of docs/experiments/runs.md)."""
         if not episodes:
             raise ValueError("an evaluation needs at least one episode")
         returns = np.array([e.episode_return for e in episodes], dtype=np.float64)

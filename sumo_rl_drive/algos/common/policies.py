@@ -1,6 +1,6 @@
 """Actor-critic policies whose shared features extractor is trained by the critic loss only.
 
-Thesis 2.12.2 (and SPEC section 3): actor and critic may share the features extractor; the
+Thesis 2.12.2: actor and critic may share the features extractor; the
 gradients of the *actor* loss are then kept out of it, so the extractor is learnt by the critic
 (policy evaluation), and the actor reads its features as constants.
 

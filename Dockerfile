@@ -1,0 +1,99 @@
+# The image that runs experiments: Debian bookworm, Python 3.11, the package (non-editable) with
+# its dependencies under constraints.txt, torch's CPU build, numba's kernels compiled in.
+#
+#   make docker                                   # docker/build.sh: base image, CA, wheels
+#   docker run --rm --user "$(id -u):$(id -g)" -v "$PWD/runs:/runs" sumo-rl-drive train --steps 2000
+#
+# Build arguments:
+#   BASE_IMAGE     a Debian bookworm image (docker/base-image.sh makes one where none can be pulled)
+#   TORCH_VARIANT  cpu (default) | cuda (untested: see the README's Docker section)
+#   TORCH_INDEX    an extra package index for torch (for instance PyTorch's CPU wheel index);
+#                  empty: the default index and the wheel folder below
+#   PIP_OFFLINE    1: install from the wheel folder only (no index at all)
+#   EXTRAS         the package's extras (default plots,video: reports and videos; add scale for
+#                  a Ray worker image)
+# Build context: docker/wheels/ (filled by docker/build.sh; may hold none) is a folder of wheels
+# pip looks in first: torch's CPU build from this machine's wheel folder, or, for an offline
+# build, every dependency. A CA bundle for pip (the `cert` of `pip config list`) comes in as the
+# build secret `pip_cert` and never lands in a layer.
+# Needs BuildKit (DOCKER_BUILDKIT=1; the default with buildx) for RUN --mount.
+
+ARG BASE_IMAGE=debian:bookworm-slim
+
+FROM ${BASE_IMAGE} AS python
+ENV LANG=C.UTF-8 \
+    DEBIAN_FRONTEND=noninteractive \
+    PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    PIP_NO_CACHE_DIR=1 \
+    PYTHONUNBUFFERED=1
+RUN apt-get update \
+    && apt-get install -y --no-install-recommends python3 python3-venv ca-certificates \
+    && rm -rf /var/lib/apt/lists/* \
+    && python3 -c 'import sys; assert sys.version_info[:2] == (3, 11), sys.version' \
+    && python3 -m venv /opt/venv
+ENV PATH=/opt/venv/bin:$PATH
+
+# The wheel, built from the sources (the data folders are copied into it through the symlinks).
+FROM python AS wheel
+ARG PIP_OFFLINE=0
+WORKDIR /src
+COPY pyproject.toml README.md constraints.txt ./
+COPY sumo_rl_drive sumo_rl_drive
+COPY scenarios scenarios
+COPY networks networks
+COPY train train
+RUN --mount=type=secret,id=pip_cert \
+    --mount=type=bind,source=docker/wheels,target=/wheels \
+    if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
+    && if [ "$PIP_OFFLINE" = 1 ]; then export PIP_NO_INDEX=1 PIP_FIND_LINKS=/wheels; fi \
+    && pip wheel --no-deps -w /dist .
+
+FROM python AS runtime
+ARG TORCH_VARIANT=cpu
+ARG TORCH_INDEX=
+ARG PIP_OFFLINE=0
+ARG EXTRAS=plots,video
+COPY constraints.txt /opt/sumo-rl-drive/constraints.txt
+# torch first, alone: the CPU build from the wheel folder or TORCH_INDEX; the cuda variant takes
+# the default index's build (with its CUDA libraries). Then the package and everything else.
+RUN --mount=type=secret,id=pip_cert \
+    --mount=type=bind,source=docker/wheels,target=/wheels \
+    --mount=type=bind,from=wheel,source=/dist,target=/dist \
+    set -e; \
+    if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi; \
+    set -- -c /opt/sumo-rl-drive/constraints.txt --find-links /wheels; \
+    if [ "$PIP_OFFLINE" = 1 ]; then set -- "$@" --no-index; fi; \
+    if [ -n "$TORCH_INDEX" ]; then set -- "$@" --extra-index-url "$TORCH_INDEX"; fi; \
+    case "$TORCH_VARIANT" in \
+      cpu) pip install "$@" torch \
+           && python -c 'import torch, sys; sys.exit(torch.version.cuda is not None)' \
+           || { echo "error: no CPU build of torch (docker/wheels/ or TORCH_INDEX)" >&2; exit 1; } ;; \
+      cuda) pip install -c /opt/sumo-rl-drive/constraints.txt ${TORCH_INDEX:+--index-url "$TORCH_INDEX"} torch ;; \
+      *) echo "error: TORCH_VARIANT must be cpu or cuda, got $TORCH_VARIANT" >&2; exit 1 ;; \
+    esac; \
+    wheel=$(ls /dist/sumo_rl_drive-*.whl); \
+    pip install "$@" "$wheel${EXTRAS:+[$EXTRAS]}"; \
+    pip check
+
+# A non-root user; any other uid (docker run --user "$(id -u):$(id -g)") works as well: the
+# numba cache and HOME are writable by all, the results go to the /runs volume.
+RUN useradd --create-home --uid 1000 --shell /bin/bash app \
+    && mkdir -p /runs /opt/numba-cache \
+    && chown app:app /runs /opt/numba-cache \
+    && chmod 1777 /home/app
+ENV HOME=/home/app \
+    NUMBA_CACHE_DIR=/opt/numba-cache \
+    MPLCONFIGDIR=/tmp/matplotlib \
+    PYTHONDONTWRITEBYTECODE=1
+USER app
+# numba's kernels, compiled once here for the argument types every task passes; the cache is
+# then opened to every uid (a container started with another --user loads it, compiles nothing)
+RUN python -m sumo_rl_drive.warmup --steps 20 \
+    && chmod -R a+rwX /opt/numba-cache \
+    && sumo-rl-drive --help > /dev/null
+
+# `runs/` in the working folder / is the volume: train, study and report default to it.
+WORKDIR /
+VOLUME ["/runs"]
+ENTRYPOINT ["sumo-rl-drive"]
+CMD ["train", "--steps", "2000", "--eval-every", "1000", "--eval-episodes", "2", "--resume"]
