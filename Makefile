@@ -8,7 +8,7 @@ STAMP := $(VENV)/.setup-stamp
 # zoo: rl-zoo3 and Optuna (sumo-rl-drive zoo)
 EXTRAS ?= dev,video,plots,scale,zoo
 
-.PHONY: setup test train lint format bench networks overviews clean
+.PHONY: setup test train lint format bench networks overviews clean docker docker-smoke
 
 setup: $(STAMP)
 
@@ -46,6 +46,15 @@ networks: setup
 
 overviews: setup
 	$(VENV)/bin/sumo-rl-drive networks render --output docs/maps
+
+# The Docker image (docker/build.sh: base image, pip's CA bundle, torch's CPU wheel; see the
+# README's Docker section), and a check that it trains, runs a study and reports, as the caller.
+IMAGE ?= sumo-rl-drive:latest
+docker:
+	IMAGE=$(IMAGE) PYTHON=$(PYTHON) docker/build.sh
+
+docker-smoke: docker
+	IMAGE=$(IMAGE) docker/smoke.sh
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache .mypy_cache

@@ -21,6 +21,7 @@ command -v debootstrap >/dev/null || { echo "error: debootstrap is missing (apt-
 
 root=$(mktemp -d /var/tmp/bookworm-rootfs.XXXXXX)
 trap 'rm -rf "$root"' EXIT
+chmod 755 "$root"  # it becomes the image's /: mktemp's 700 would lock out every other user
 echo "debootstrap bookworm from $DEBIAN_MIRROR into $root"
 debootstrap --variant=minbase bookworm "$root" "$DEBIAN_MIRROR"
 cat > "$root/etc/apt/sources.list" <<SOURCES
