@@ -1,7 +1,7 @@
 """The package as a user installs it: the wheel, built from a copy of this checkout (its tracked
 and untracked-but-not-ignored files, as a clone or the Docker build context has them), installed
 with its dependencies under ``constraints.txt`` into a fresh venv, and used from an unrelated
-folder: every task made and stepped, a short training run, a bundled study listed,
+folder: every task (the multi-agent ones too) made and stepped, a short training run, a bundled study listed,
 ``sumo-rl-drive --help``. The wheel carries exactly the top-level ``scenarios/``, ``networks/``
 and ``train/`` files (one source of truth; the test fails when the two drift apart).
 
@@ -139,6 +139,16 @@ for task in ENVS:
         env.step(env.action_space.sample())
     env.close()
     print("made", task)
+
+from sumo_rl_drive.multiagent import MULTIAGENT_ENVS, parallel_env
+
+for task in MULTIAGENT_ENVS:
+    env = parallel_env(task, n_agents=2)
+    env.reset(seed=0)
+    for _ in range(5):
+        env.step({a: env.action_space(a).sample() for a in env.agents})
+    env.close()
+    print("made", task)
 """
 
 
@@ -159,8 +169,9 @@ def test_installed_wheel_works_from_another_folder(venv: Path, tmp_path: Path) -
     out = run(str(bin_ / "python"), "-c", USE)
     made = [line.removeprefix("made ") for line in out.splitlines() if line.startswith("made ")]
     from sumo_rl_drive.envs import ENVS
+    from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
 
-    assert made == list(ENVS)
+    assert made == [*ENVS, *MULTIAGENT_ENVS]
 
     run(
         str(bin_ / "sumo-rl-drive"), "train", "--steps", "300", "--eval-every", "300",

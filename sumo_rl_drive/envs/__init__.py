@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import gymnasium as gym
@@ -26,6 +27,14 @@ ENVS: dict[str, str] = {
     "Navigation-v0": "sumo_rl_drive.envs.navigation_env:NavigationEnv",
     "AdaptiveNavigation-v0": "sumo_rl_drive.envs.navigation_env:AdaptiveNavigationEnv",
 }
+
+
+def task_of_class(cls: type, table: Mapping[str, str], inherited: str = "") -> str:
+    """The task id whose entry in ``table`` (id -> ``module:Class``) names ``cls``, or
+    ``inherited`` (its base's id) when no entry names it: how the env classes learn their id
+    from :data:`ENVS` (and the multi-agent ones from their table) without spelling it again."""
+    entry = f"{cls.__module__}:{cls.__qualname__}"
+    return next((task for task, path in table.items() if path == entry), inherited)
 
 
 def make_task(task: str, **kwargs: Any) -> gym.Env[Any, Any]:
@@ -58,4 +67,4 @@ def register_envs() -> list[str]:
     return ids
 
 
-__all__ = ["ENVS", "NAMESPACE", "make_task", "register_envs"]
+__all__ = ["ENVS", "NAMESPACE", "make_task", "register_envs", "task_of_class"]

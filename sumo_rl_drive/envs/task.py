@@ -6,7 +6,7 @@ import os
 from pathlib import Path
 from typing import Any, ClassVar
 
-from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.envs import ENVS, task_of_class
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.core import DrivingEnv, Isolation
 from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
@@ -33,8 +33,7 @@ class TaskEnv(DrivingEnv):
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
-        entry = f"{cls.__module__}:{cls.__qualname__}"
-        cls.TASK = next((task for task, path in ENVS.items() if path == entry), cls.TASK)
+        cls.TASK = task_of_class(cls, ENVS, cls.TASK)
 
     def __init__(
         self,

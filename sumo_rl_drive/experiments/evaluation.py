@@ -1,4 +1,4 @@
-"""Evaluation (thesis 4.1): a policy on fixed-seed episodes, the metrics of docs/experiments/runs.md.
+"""Evaluation (thesis 4.1): fixed-seed episodes of a policy, metrics as in docs/experiments/runs.md.
 
 Every evaluation runs one episode per seed of a fixed list (:func:`eval_seeds`) with the
 deterministic policy, and reports per episode the return, the length, whether it ended by

@@ -6,14 +6,16 @@ import os
 from pathlib import Path
 from typing import Any, ClassVar
 
+from sumo_rl_drive.envs import task_of_class
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
+from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
 from sumo_rl_drive.multiagent.driving import MultiAgentDrivingEnv
 
 
 class MultiAgentTaskEnv(MultiAgentDrivingEnv):
-    """A registered multi-agent task: ``TASK`` names its bundled scenario file.
+    """A registered multi-agent task: ``TASK`` (its id) names its bundled scenario file.
 
     Args:
         n_agents: how many learning cars (1-16).
@@ -28,6 +30,12 @@ class MultiAgentTaskEnv(MultiAgentDrivingEnv):
     """
 
     TASK: ClassVar[str] = ""
+    """The task id: the key of :data:`~sumo_rl_drive.multiagent.MULTIAGENT_ENVS` whose entry
+    names this class (a subclass named by no entry keeps its base's id)."""
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        cls.TASK = task_of_class(cls, MULTIAGENT_ENVS, cls.TASK)
 
     def __init__(
         self,
@@ -85,8 +93,6 @@ class MultiAgentAdaptiveCombinedControlEnv(MultiAgentTaskEnv):
     - v0: first version.
     """
 
-    TASK = "MultiAgentAdaptiveCombinedControl-v0"
-
 
 class MultiAgentAdaptiveNavigationEnv(MultiAgentTaskEnv):
     """AdaptiveNavigation-v0 with N learning cars in the rural town, junctions shared.
@@ -122,5 +128,3 @@ class MultiAgentAdaptiveNavigationEnv(MultiAgentTaskEnv):
     ## Version History
     - v0: first version.
     """
-
-    TASK = "MultiAgentAdaptiveNavigation-v0"
