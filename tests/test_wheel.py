@@ -1,12 +1,12 @@
 """The package as a user installs it: the wheel, built from a copy of this checkout (its tracked
 and untracked-but-not-ignored files, as a clone or the Docker build context has them), installed
 with its dependencies under ``constraints.txt`` into a fresh venv, and used from an unrelated
-folder: every task (the multi-agent ones too) made and stepped, a short training run, a bundled study listed,
-``sumo-rl-drive --help``. The wheel carries exactly the top-level ``scenarios/``, ``networks/``
-and ``train/`` files (one source of truth; the test fails when the two drift apart).
+folder: every task (the multi-agent ones too) made and stepped, a short training run, a bundled
+study listed, ``sumo-rl-drive --help``. The wheel carries exactly the top-level ``scenarios/``,
+``networks/`` and ``train/`` files (one source of truth; the test fails when they drift apart).
 
-The install takes about a minute and a half here (pip's cache holds the dependencies; bytecode
-is not compiled); it reads the dependencies wherever ``make setup`` reads them.
+The install takes 1-2 minutes on the 2-core development machine (pip's cache holds the
+dependencies; bytecode is not compiled); it reads them wherever ``make setup`` reads them.
 """
 
 from __future__ import annotations
@@ -152,6 +152,7 @@ for task in MULTIAGENT_ENVS:
 """
 
 
+@pytest.mark.timeout(1200)  # the install and every task on a busy 2-core machine
 def test_installed_wheel_works_from_another_folder(venv: Path, tmp_path: Path) -> None:
     """From a folder with no checkout in sight: every task, a short training run, a bundled
     study (by its path as the docs write it), the help text."""
