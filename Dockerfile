@@ -1,5 +1,6 @@
 # The image that runs experiments: Debian bookworm, Python 3.11, the package (non-editable) with
 # its dependencies under constraints.txt, torch's CPU build, numba's kernels compiled in.
+# (libsumo and eclipse-sumo each vendor the same 230 MB of libraries: hard links keep one copy.)
 #
 #   make docker                                   # docker/build.sh: base image, CA, wheels
 #   docker run --rm --user "$(id -u):$(id -g)" -v "$PWD/runs:/runs" sumo-rl-drive train --steps 2000
@@ -10,8 +11,8 @@
 #   TORCH_INDEX    an extra package index for torch (for instance PyTorch's CPU wheel index);
 #                  empty: the default index and the wheel folder below
 #   PIP_OFFLINE    1: install from the wheel folder only (no index at all)
-#   EXTRAS         the package's extras (default plots,video: reports and videos; add scale for
-#                  a Ray worker image)
+#   EXTRAS         the package's extras (default plots: reports; add video for record's mp4s,
+#                  scale for a Ray worker image)
 # Build context: docker/wheels/ (filled by docker/build.sh; may hold none) is a folder of wheels
 # pip looks in first: torch's CPU build from this machine's wheel folder, or, for an offline
 # build, every dependency. A CA bundle for pip (the `cert` of `pip config list`) comes in as the
@@ -26,11 +27,20 @@ ENV LANG=C.UTF-8 \
     PIP_DISABLE_PIP_VERSION_CHECK=1 \
     PIP_NO_CACHE_DIR=1 \
     PYTHONUNBUFFERED=1
-# libsumo's wheel links the X11 and GL client libraries (for SUMO's GUI, never opened here)
+# libsumo's wheel links the X11 and GL client libraries (for SUMO's GUI, which never opens here).
+# libgl1 would pull Mesa's drivers (≈ 200 MB, LLVM included) through libglx0's dependency on
+# libglx-mesa0; an empty package that provides libglx-mesa0 keeps them out (libGL.so.1 loads
+# without a GLX vendor; it would only need one to open a display).
 RUN apt-get update \
+    && mkdir -p /tmp/glx/DEBIAN \
+    && printf '%s\n' 'Package: sumo-rl-drive-no-glx-vendor' 'Version: 1.0' 'Architecture: all' \
+        'Maintainer: sumo-rl-drive' 'Provides: libglx-mesa0' \
+        'Description: no GLX vendor (nothing here opens a display)' > /tmp/glx/DEBIAN/control \
+    && dpkg-deb --build /tmp/glx /tmp/no-glx-vendor.deb >/dev/null \
+    && dpkg -i /tmp/no-glx-vendor.deb \
     && apt-get install -y --no-install-recommends python3 python3-venv ca-certificates \
         libx11-6 libxext6 libxrender1 libgl1 libatomic1 \
-    && rm -rf /var/lib/apt/lists/* \
+    && rm -rf /var/lib/apt/lists/* /tmp/glx /tmp/no-glx-vendor.deb \
     && python3 -c 'import sys; assert sys.version_info[:2] == (3, 11), sys.version' \
     && python3 -m venv /opt/venv
 ENV PATH=/opt/venv/bin:$PATH
@@ -54,7 +64,7 @@ FROM python AS runtime
 ARG TORCH_VARIANT=cpu
 ARG TORCH_INDEX=
 ARG PIP_OFFLINE=0
-ARG EXTRAS=plots,video
+ARG EXTRAS=plots
 COPY constraints.txt /opt/sumo-rl-drive/constraints.txt
 # torch first, alone: the CPU build from the wheel folder or TORCH_INDEX; the cuda variant takes
 # the default index's build (with its CUDA libraries). Then the package and everything else.
@@ -75,7 +85,9 @@ RUN --mount=type=secret,id=pip_cert \
     esac; \
     wheel=$(ls /dist/sumo_rl_drive-*.whl); \
     pip install "$@" "$wheel${EXTRAS:+[$EXTRAS]}"; \
-    pip check
+    pip check; \
+    site=/opt/venv/lib/python3.11/site-packages; \
+    hardlink --ignore-time "$site/libsumo.libs" "$site/eclipse_sumo.libs"
 
 # A non-root user; any other uid (docker run --user "$(id -u):$(id -g)") works as well: the
 # numba cache and HOME are writable by all, the results go to the /runs volume.

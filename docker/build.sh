@@ -12,7 +12,7 @@
 #     DOCKER_BUILDKIT=1).
 #
 # Environment: IMAGE (sumo-rl-drive:latest), BASE_IMAGE (debian:bookworm-slim), TORCH_VARIANT
-# (cpu | cuda), TORCH_INDEX, PIP_OFFLINE (0 | 1), EXTRAS (plots,video), PYTHON (python3, for
+# (cpu | cuda), TORCH_INDEX, PIP_OFFLINE (0 | 1), EXTRAS (plots), PYTHON (python3, for
 # `pip config` and downloads), DOCKER (the docker CLI).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +23,7 @@ LOCAL_BASE=sumo-rl-drive-base:bookworm
 TORCH_VARIANT=${TORCH_VARIANT:-cpu}
 TORCH_INDEX=${TORCH_INDEX:-}
 PIP_OFFLINE=${PIP_OFFLINE:-0}
-EXTRAS=${EXTRAS-plots,video}
+EXTRAS=${EXTRAS-plots}
 PYTHON=${PYTHON:-python3}
 
 # --- a docker CLI that can run a BuildKit build -------------------------------------------
