@@ -58,7 +58,8 @@ def make_one(task: str, kwargs: dict[str, Any], monitor: bool) -> gym.Env[Any, A
 def _is_solo(task: str, kwargs: dict[str, Any]) -> bool:
     env = gym.make(env_id(task), **kwargs)
     try:
-        return bool(getattr(env.unwrapped, "config", None) and env.unwrapped.config.solo)
+        config = getattr(env.unwrapped, "config", None)
+        return bool(config is not None and config.solo)
     finally:
         env.close()
 
@@ -88,7 +89,7 @@ def make_vec_env(
         raise ConfigError(f"n_workers must be >= 0, got {n_workers}")
     if n_workers == 0 or n_envs == 1:
         fns = [lambda: make_one(task, env_kwargs, monitor) for _ in range(n_envs)]
-        return DummyVecEnv(fns)  # type: ignore[list-item]
+        return DummyVecEnv(fns)
     if n_workers is None:
         n_workers = n_envs if not _is_solo(task, env_kwargs) else os.cpu_count() or 1
     n_workers = min(n_workers, n_envs)
