@@ -150,3 +150,47 @@ def test_per_car_random_streams_are_named_by_car() -> None:
     targets = {c.vid: c.state.target_speed for c in env.live_cars}
     assert len(set(targets.values())) == 3  # each car draws its own target velocity
     env.close()
+
+
+def test_a_worker_killed_after_a_car_left_is_replaced_without_the_cars_noticing() -> None:
+    import os
+    import signal
+
+    def run(kill: bool) -> list[tuple[str, float]]:
+        env = parallel_env(NAV, n_agents=3, sim_isolation="process")
+        env.reset(seed=11)
+        rng = np.random.default_rng(0)
+        out: list[tuple[str, float]] = []
+        left = 0
+        while env.agents and len(out) < 900:
+            acts = {a: rng.uniform(-1, 1, 2).astype(np.float32) for a in env.agents}
+            before = len(env.agents)
+            obs, rewards, *_ = env.step(acts)
+            out += [(a, rewards[a]) for a in sorted(rewards)]
+            out += [(a, float(obs[a]["vector"].sum())) for a in sorted(obs)]
+            if len(env.agents) < before:
+                left += 1
+                if kill and left == 1 and env.agents:  # remove_ego is in the journal now
+                    os.kill(env.session.worker_pid, signal.SIGKILL)
+        restarts = env.session.restarts
+        env.close()
+        assert left >= 1
+        assert restarts == (1 if kill else 0)
+        return out
+
+    assert run(kill=True) == run(kill=False)
+
+
+@pytest.mark.parametrize(("task", "network"), [(ACC, "long_straights"), (NAV, "highway_eight")])
+def test_network_replaces_the_map(task: str, network: str) -> None:
+    env = parallel_env(task, n_agents=4, network=network)
+    assert env.net_path.name.startswith(network)
+    obs, _ = env.reset(seed=0)
+    assert set(obs) == set(env.possible_agents)
+    lanes = {c.ego.last_lane for c in env.live_cars}
+    assert all(lane in env.road.lanes for lane in lanes) and len(lanes) >= 2
+    for _ in range(50):
+        if not env.agents:
+            break
+        env.step({a: env.action_space(a).sample() for a in env.agents})
+    env.close()
