@@ -31,7 +31,8 @@ class AgentStepRow:
     agents: int
     env_steps: int
     agent_steps: int
-    step_seconds: float  # time in step() [s], resets excluded
+    step_seconds: float  # wall-clock time in step() [s], resets excluded
+    step_cpu_seconds: float  # this process's CPU time in step() [s] (SUMO runs in it)
     resets: int
     reset_seconds: float  # time in reset() [s]
 
@@ -39,6 +40,13 @@ class AgentStepRow:
     def agent_step_us(self) -> float:
         """Time per agent-step [µs]."""
         return 1e6 * self.step_seconds / self.agent_steps
+
+    @property
+    def agent_step_cpu_us(self) -> float:
+        """CPU time of this process per agent-step [µs]: SUMO runs in this process, so this
+        is all the work, and it depends less than the wall clock on what else the machine
+        runs."""
+        return 1e6 * self.step_cpu_seconds / self.agent_steps
 
     @property
     def agent_steps_per_s(self) -> float:
@@ -52,6 +60,7 @@ class AgentStepRow:
     def as_dict(self) -> dict[str, float | int | str]:
         d: dict[str, float | int | str] = dict(asdict(self))
         d["agent_step_us"] = self.agent_step_us
+        d["agent_step_cpu_us"] = self.agent_step_cpu_us
         d["agent_steps_per_s"] = self.agent_steps_per_s
         d["mean_live"] = self.mean_live
         return d
@@ -115,12 +124,13 @@ def bench_single(
                 reset()
         t = time.perf_counter()
         reset(seed)
-        reset_s, resets, step_s = time.perf_counter() - t, 1, 0.0
+        reset_s, resets, step_s, cpu_s = time.perf_counter() - t, 1, 0.0, 0.0
         for _ in range(agent_steps):
             act = action()
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             *_, term, trunc, _ = env.step(act)
             step_s += time.perf_counter() - t
+            cpu_s += time.process_time() - c
             if term or trunc:
                 t = time.perf_counter()
                 reset()
@@ -128,7 +138,7 @@ def bench_single(
                 resets += 1
     finally:
         env.close()
-    return AgentStepRow(task, 0, agent_steps, agent_steps, step_s, resets, reset_s)
+    return AgentStepRow(task, 0, agent_steps, agent_steps, step_s, cpu_s, resets, reset_s)
 
 
 def bench_multi(
@@ -166,12 +176,14 @@ def bench_multi(
                 reset()
         t = time.perf_counter()
         reset(seed)
-        reset_s, resets, step_s, taken, env_steps = time.perf_counter() - t, 1, 0.0, 0, 0
+        reset_s, resets, taken, env_steps = time.perf_counter() - t, 1, 0, 0
+        step_s = cpu_s = 0.0
         while taken < agent_steps:
             acts = actions()
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             env.step(acts)
             step_s += time.perf_counter() - t
+            cpu_s += time.process_time() - c
             taken += len(acts)
             env_steps += 1
             if not env.agents:
@@ -181,7 +193,7 @@ def bench_multi(
                 resets += 1
     finally:
         env.close()
-    return AgentStepRow(task, n, env_steps, taken, step_s, resets, reset_s)
+    return AgentStepRow(task, n, env_steps, taken, step_s, cpu_s, resets, reset_s)
 
 
 def bench_multiagent(
@@ -194,7 +206,7 @@ def bench_multiagent(
 ) -> list[AgentStepRow]:
     """Per multi-agent task: its single-agent task, a single-agent env on its scenario, then
     each number of cars; ``rounds`` times interleaved (round r seeded ``seed + r``), the row
-    of median cost per agent-step kept."""
+    of median CPU cost per agent-step kept."""
     plan: list[tuple[str, int]] = []
     for task in tasks or list(PAIRS):
         plan += [(PAIRS[task], 0), (task, 0), *((task, n) for n in agents)]
@@ -208,22 +220,24 @@ def bench_multiagent(
             )
             measured[(task, n)].append(row)
     return [
-        sorted(measured[k], key=lambda row: row.agent_step_us)[len(measured[k]) // 2] for k in plan
+        sorted(measured[k], key=lambda row: row.agent_step_cpu_us)[len(measured[k]) // 2]
+        for k in plan
     ]
 
 
 def print_rows(rows: list[AgentStepRow], console: Any, policy: Policy = "random") -> None:
     """The table of ``bench --multiagent``: per multi-agent task, the single-agent task, a
     single-agent env on the multi-agent scenario ("single, same scenario") and each N; "×"
-    is the cost per agent-step over that of the single-agent env on the same scenario."""
+    is the CPU cost per agent-step over that of the single-agent env on the same scenario."""
     from rich.table import Table
 
     t = Table(
         title=f"agent-steps per second, {DRIVERS[policy]} (one process; resets timed apart); "
-        "×: cost per agent-step ÷ a single-agent env's on the same scenario"
+        "×: CPU per agent-step ÷ a single-agent env's on the same scenario"
     )
     for col in (
-        "task", "cars", "mean live", "agent-steps/s", "µs per agent-step", "×", "resets",
+        "task", "cars", "mean live", "agent-steps/s", "µs per agent-step", "CPU µs", "×",
+        "resets",
     ):  # fmt: skip
         t.add_column(col, justify="right")
     same = 0.0
@@ -232,10 +246,10 @@ def print_rows(rows: list[AgentStepRow], console: Any, policy: Policy = "random"
         if r.agents == 0:
             kind = "single, same scenario" if r.task in PAIRS else "single-agent task"
             if r.task in PAIRS:
-                same = r.agent_step_us
+                same = r.agent_step_cpu_us
         t.add_row(
             r.task, kind, f"{r.mean_live:.1f}", f"{r.agent_steps_per_s:,.0f}",
-            f"{r.agent_step_us:.0f}", f"{r.agent_step_us / same:.2f}" if same else "",
-            str(r.resets),
+            f"{r.agent_step_us:.0f}", f"{r.agent_step_cpu_us:.0f}",
+            f"{r.agent_step_cpu_us / same:.2f}" if same else "", str(r.resets),
         )  # fmt: skip
     console.print(t)

@@ -19,7 +19,8 @@ def test_rows_per_task_and_number_of_cars() -> None:
         ("MultiAgentAdaptiveCombinedControl-v0", 3),
     ]
     for r in rows:
-        assert r.agent_steps >= 120 and r.step_seconds > 0 and r.resets >= 1
+        assert r.agent_steps >= 120 and r.step_seconds > 0 and r.step_cpu_seconds > 0
+        assert r.resets >= 1
         assert 1.0 <= r.mean_live <= max(r.agents, 1)
     three = rows[-1]
     assert three.env_steps < three.agent_steps  # several cars per env step
@@ -40,7 +41,7 @@ def test_cli_writes_json_and_refuses_unknown_tasks(tmp_path: Path) -> None:
         ("MultiAgentAdaptiveNavigation-v0", 0),
         ("MultiAgentAdaptiveNavigation-v0", 2),
     ]
-    assert "agent-steps/s" in done.stdout
+    assert "agent-steps/s" in done.stdout and all(r["agent_step_cpu_us"] > 0 for r in rows)
     bad = subprocess.run(
         [*cli, "--multiagent-tasks", "Nope-v0"], capture_output=True, text=True, timeout=120
     )
