@@ -102,8 +102,11 @@ def _cmd_multiagent_bench(args: argparse.Namespace) -> int:
         )
     if any(n < 1 or n > 16 for n in args.agents):
         raise ConfigError(f"bench --agents: numbers of cars from 1 to 16, got {args.agents}")
-    rows = bench_multiagent(tasks, tuple(args.agents), agent_steps=args.steps, rounds=args.rounds)
-    print_rows(rows, console)
+    rows = bench_multiagent(
+        tasks, tuple(args.agents), agent_steps=args.steps, rounds=args.rounds,
+        policy=args.multiagent_policy,
+    )  # fmt: skip
+    print_rows(rows, console, args.multiagent_policy)
     if args.json:
         Path(args.json).write_text(
             json.dumps({"multiagent": [r.as_dict() for r in rows]}, indent=1)

@@ -35,6 +35,7 @@ class AgentStepRow:
     step_cpu_seconds: float  # this process's CPU time in step() [s] (SUMO runs in it)
     resets: int
     reset_seconds: float  # time in reset() [s]
+    policy: str = "random"  # what drove the cars: "random" or "baseline"
 
     @property
     def agent_step_us(self) -> float:
@@ -138,7 +139,7 @@ def bench_single(
                 resets += 1
     finally:
         env.close()
-    return AgentStepRow(task, 0, agent_steps, agent_steps, step_s, cpu_s, resets, reset_s)
+    return AgentStepRow(task, 0, agent_steps, agent_steps, step_s, cpu_s, resets, reset_s, policy)
 
 
 def bench_multi(
@@ -193,7 +194,7 @@ def bench_multi(
                 resets += 1
     finally:
         env.close()
-    return AgentStepRow(task, n, env_steps, taken, step_s, cpu_s, resets, reset_s)
+    return AgentStepRow(task, n, env_steps, taken, step_s, cpu_s, resets, reset_s, policy)
 
 
 def bench_multiagent(

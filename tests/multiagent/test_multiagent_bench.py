@@ -41,7 +41,18 @@ def test_cli_writes_json_and_refuses_unknown_tasks(tmp_path: Path) -> None:
         ("MultiAgentAdaptiveNavigation-v0", 0),
         ("MultiAgentAdaptiveNavigation-v0", 2),
     ]
+    assert {r["policy"] for r in rows} == {"random"}
     assert "agent-steps/s" in done.stdout and all(r["agent_step_cpu_us"] > 0 for r in rows)
+    driven = subprocess.run(
+        [*cli, "--agents", "3", "--steps", "90", "--rounds", "1", "--json", str(out),
+         "--multiagent-tasks", "MultiAgentAdaptiveCombinedControl-v0",
+         "--multiagent-policy", "baseline"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert driven.returncode == 0, driven.stderr
+    rows = json.loads(out.read_text())["multiagent"]
+    assert {r["policy"] for r in rows} == {"baseline"} and "baseline controllers" in driven.stdout
+    assert rows[-1]["mean_live"] == 3.0  # the controllers keep all three cars on the road
     bad = subprocess.run(
         [*cli, "--multiagent-tasks", "Nope-v0"], capture_output=True, text=True, timeout=120
     )
