@@ -22,7 +22,7 @@ FIGURES = {
     "AdaptiveCombinedControlPixels-v0": (0.78, 0.0, 0.0),
     "ObstacleAvoidance-v0": (0.85, 0.0, 0.0),
     "Navigation-v0": (0.65, 0.0, 1.0),
-    "AdaptiveNavigation-v0": (0.55, 0.67, 0.33),
+    "AdaptiveNavigation-v0": (0.58, 0.0, 1.0),
 }
 
 

@@ -47,41 +47,21 @@ class _Base:
         )
         return math.sqrt(LATERAL_COMFORT / max(kappa, 1e-6))
 
-    def _follow(self, env: Any, target_kmh: float, cone: bool = False) -> float:
-        """Pedal for the target speed behind whatever is ahead in the lane (IDM); with
-        ``cone``, also behind any vehicle in a corridor straight ahead (junction traffic)."""
+    def _follow(self, env: Any, target_kmh: float, obstacle: float | None = None) -> float:
+        """Pedal for the target speed behind whatever is ahead in the lane (IDM), and behind a
+        standing obstacle ``obstacle`` metres ahead (e.g. a vehicle on the path through a
+        junction)."""
         e = _env(env)
         st = e.state
         v = max(e.ego.dynamics.state.speed, 0.0)
         gap = st.front_distance if st.front_distance < NO_FRONT_DISTANCE else None
         lead_speed = st.front_speed / 3.6
-        if cone:
-            ahead = self._corridor_gap(e)
-            if ahead is not None and (gap is None or ahead < gap):
-                gap, lead_speed = ahead, 0.0
+        if obstacle is not None and (gap is None or obstacle < gap):
+            gap, lead_speed = obstacle, 0.0
         a = self.idm.accel(v, target_kmh / 3.6, gap, lead_speed)
         if target_kmh <= 0.05 and v < 0.3:
             return -1.0
         return pedal_for(a, v, e.ego.params)
-
-    @staticmethod
-    def _corridor_gap(e: Any, length: float = 25.0, half_width: float = 2.2) -> float | None:
-        """Distance [m] to the nearest vehicle body in a corridor ahead of the ego (its own
-        frame), or None."""
-        sc = e.state.scene
-        if not len(sc.yaws):
-            return None
-        box = sc.ego
-        c, s = math.cos(box.yaw), math.sin(box.yaw)
-        dx = sc.centres[:, 0] - box.x
-        dy = sc.centres[:, 1] - box.y
-        fwd = c * dx + s * dy
-        lat = -s * dx + c * dy
-        inside = (fwd > 0) & (fwd < length) & (np.abs(lat) < half_width + sc.widths / 2)
-        if not inside.any():
-            return None
-        gaps = fwd[inside] - sc.lengths[inside] / 2 - box.length / 2
-        return float(max(gaps.min(), 0.0))
 
     def _track(self, env: Any, target_kmh: float) -> float:
         e = _env(env)
@@ -161,19 +141,29 @@ class ObstacleAvoidanceBaseline(_Base):
 class NavigationBaseline(_Base):
     """Route following with lane changes: a path tracker along the lanes of the planned route
     (at each junction the lanes that lead on), at the cruise speed, slowed for curves,
-    stopping at the target; IDM behind traffic."""
+    stopping at the target; IDM behind traffic and behind vehicles standing on its path.
+
+    At junctions it drives by SUMO's right of way (``env.report.junction``, see
+    :mod:`sumo_rl_drive.sim.junctions`): without it, it stops at the stop line until no vehicle
+    whose link has priority over its own has a claim on the junction, and it does not enter
+    while the road beyond has no room for it; once it cannot stop before the line any more
+    (over 5 m/s² needed) it goes on.
+    """
 
     LATERAL = 1.5  # curve speed limit: v^2 |kappa| <= this [m/s^2]
     BRAKE = 1.5  # comfortable deceleration toward the target [m/s^2]
-    DEADLOCK_STEPS = 30  # standing this long behind junction traffic breaks the wait [steps]
-    GO_STEPS = 20  # then the corridor check is off this long [steps]
+    STOP_BRAKE = 3.0  # deceleration toward a stop line [m/s^2]
+    COMMIT_BRAKE = 5.0  # needing more than this to stop at the line, it goes on [m/s^2]
+    PATH_AHEAD = 25.0  # vehicles on its path are looked for this far ahead (more when fast) [m]
+    PATH_MARGIN = 0.4  # lateral clearance kept to vehicles beside its path [m]
+    ROOM = 3.0  # room wanted beyond the junction, besides its length [m]
+    TRAFFIC_REFERENCE = 0.8  # among traffic the path carries a point this far ahead [m]
 
     def reset(self, env: Any) -> None:
         super().reset(env)
         self._plan: Any = None
         self.tracker: PathTracker | None = None
-        self._waiting = 0
-        self._go = 0
+        self._shift = 0.0  # the tracked point ahead of the body centre [m]
 
     def _build(self, env: Any) -> None:
         """One path along the route: per edge the lane that leads on (changing lanes smoothly
@@ -197,9 +187,12 @@ class NavigationBaseline(_Base):
                 inner, arrived = self._junction_lanes(road, lane, plan.steps[i + 1].edge)
                 parts.extend(road.lane(k).shape[:, :2] for k in inner)
         # keep the body centre on the path (the env measures the lane offset there), so the
-        # rear of the car does not cut the kerb in tight junction turns
+        # rear of the car does not cut the kerb in tight junction turns; among traffic a point
+        # TRAFFIC_REFERENCE further ahead, so that in tight turns the front does not sweep
+        # into the lane beside (the body centre alone let it, 3 collisions in 50 episodes)
+        shift = self._shift = 0.0 if e.config.solo else self.TRAFFIC_REFERENCE
         self.tracker = PathTracker(
-            np.concatenate(parts), e.ego.params, reference=e.ego.params.cog_to_body_centre
+            np.concatenate(parts), e.ego.params, reference=e.ego.params.cog_to_body_centre + shift
         )
 
     @staticmethod
@@ -233,34 +226,51 @@ class NavigationBaseline(_Base):
                     return path, succ
         return [], None
 
-    @staticmethod
-    def _junction_busy(
-        e: Any, approach: float = 15.0, inside: float = 12.0, coming: float = 40.0
-    ) -> float | None:
-        """When approaching a junction that another vehicle is in, or is heading for from
-        within ``coming`` metres: the distance to the end of the lane [m] (where to wait);
-        else None. (No priority rules: the ego gives way to everyone.)"""
-        pose = e.ego.pose
-        if pose is None or e.road.lane(pose.lane).internal:
+    def _stop_line(self, e: Any, speed: float) -> float | None:
+        """Approaching a junction where it must wait: the distance to the stop line [m]."""
+        report = getattr(e, "report", None)
+        view = report.junction if report is not None else None
+        if view is None or view.inside:
             return None
-        info = e.road.lane(pose.lane)
-        left = info.length - pose.s
-        if left > approach or info.next_straight is None:
+        wait = view.right_of_way is False
+        if not wait:
+            st = e.state
+            passage = e.road.lane(view.link).length if view.link in e.road.lanes else 15.0
+            room = st.front_distance - view.distance - passage
+            wait = (
+                st.front_distance < NO_FRONT_DISTANCE
+                and st.front_speed < 5.0
+                and room < e.ego.params.length + self.ROOM
+            )
+        if not wait:
             return None
+        if speed * speed / (2.0 * max(view.distance - 0.5, 0.05)) > self.COMMIT_BRAKE:
+            return None  # too late to stop before the line
+        return float(view.distance)
+
+    def _path_gap(self, e: Any, s: float, speed: float) -> float | None:
+        """Distance [m] from the front bumper to the nearest vehicle body on its path ahead
+        (the path's width: both half widths and PATH_MARGIN), or None."""
         sc = e.state.scene
         if not len(sc.yaws):
             return None
-        jx, jy = info.shape[-1, 0], info.shape[-1, 1]
-        box = sc.ego
-        c, s = math.cos(box.yaw), math.sin(box.yaw)
-        rel_x = sc.centres[:, 0] - box.x
-        rel_y = sc.centres[:, 1] - box.y
-        behind_in_lane = (c * rel_x + s * rel_y < 0) & (np.abs(-s * rel_x + c * rel_y) < 2.5)
-        to_j = np.stack([jx - sc.centres[:, 0], jy - sc.centres[:, 1]], axis=1)
-        dist = np.linalg.norm(to_j, axis=1)
-        facing = (np.cos(sc.yaws) * to_j[:, 0] + np.sin(sc.yaws) * to_j[:, 1]) > 0.5 * dist
-        busy = ((dist < inside) | (facing & (dist < coming))) & ~behind_in_lane
-        return left if bool(busy.any()) else None
+        assert self.tracker is not None
+        ahead = max(self.PATH_AHEAD, 2.5 * speed)
+        samples = np.arange(0.0, ahead, 1.0)
+        pts = np.array([self.tracker.point(s + d) for d in samples])
+        c, sn = np.cos(sc.yaws), np.sin(sc.yaws)
+        # each vehicle's axis at its front, centre and rear
+        offsets = np.array([-0.5, 0.0, 0.5])[None, :] * sc.lengths[:, None]
+        vx = sc.centres[:, 0:1] + offsets * c[:, None]
+        vy = sc.centres[:, 1:2] + offsets * sn[:, None]
+        d = np.hypot(vx[:, :, None] - pts[None, None, :, 0], vy[:, :, None] - pts[None, None, :, 1])
+        reach = (e.ego.params.width + sc.widths) / 2.0 + self.PATH_MARGIN
+        hit = (d < reach[:, None, None]).any(axis=1)  # vehicle x sample
+        if not hit.any():
+            return None
+        first = int(np.argmax(hit.any(axis=0)))
+        half = e.ego.params.length / 2.0 - self._shift  # the tracked point to the front
+        return float(max(samples[first] - half, 0.0))
 
     def act(self, env: Any) -> np.ndarray:
         e = _env(env)
@@ -278,16 +288,11 @@ class NavigationBaseline(_Base):
         box = e.ego.footprint()
         to_go = max(min(st.distance_to_target, math.hypot(box.x - tx, box.y - ty)) - 1.0, 0.0)
         v_target = min(v_target, math.sqrt(2.0 * self.BRAKE * to_go))
-        stop_line = self._junction_busy(e)
-        if stop_line is not None and self._go <= 0:
-            v_target = min(v_target, math.sqrt(2.0 * 3.0 * max(stop_line - 1.0, 0.0)))
-        # a vehicle in the corridor ahead that waits for us (SUMO yields to the ego at
-        # junctions) would wait forever: after 3 s at a standstill, go on for 2 s
-        self._waiting = self._waiting + 1 if state.speed < 0.1 and to_go > 0.5 else 0
-        if self._waiting > self.DEADLOCK_STEPS:
-            self._go = self.GO_STEPS
-            self._waiting = 0
-        cone = self._go <= 0
-        self._go -= 1
-        pedal = self._follow(env, 3.6 * v_target, cone=cone) if to_go > 0.5 else -1.0
+        speed = max(state.speed, 0.0)
+        stop_line = self._stop_line(e, speed)
+        if stop_line is not None:
+            v_target = min(v_target, math.sqrt(2.0 * self.STOP_BRAKE * max(stop_line - 1.0, 0.0)))
+        if to_go <= 0.5:
+            return np.array([-1.0, self.tracker.steer(state)], np.float32)
+        pedal = self._follow(env, 3.6 * v_target, self._path_gap(e, s, speed))
         return np.array([pedal, self.tracker.steer(state)], np.float32)

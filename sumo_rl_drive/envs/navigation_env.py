@@ -62,6 +62,15 @@ class AdaptiveNavigationEnv(TaskEnv):
     ## Episode End
     As Navigation-v0.
 
+    ## Info
+    As every task (docs/envs.md), and here at the junctions: `info["right_of_way"]` whether the
+    car has (approaching) or had when it entered (inside) the right of way at its current or
+    next junction within 50 m, by SUMO's junction logic and the vehicles approaching or inside
+    on links that cross its own (None without a junction in range); `info["collision_fault"]`
+    on a collision with a vehicle: "ego" (it entered without the right of way where it had to
+    yield to that vehicle, or drove into a standing one), "other" (it had the right of way, or
+    stood and was hit) or "unclear" (both moved on links that do not cross); None otherwise.
+
     ## Arguments
     As Navigation-v0 (scenario default `scenarios/AdaptiveNavigation-v0.yaml`).
 

@@ -24,6 +24,8 @@ from sumo_rl_drive.sim.topology import Topology, road_ahead
 from sumo_rl_drive.sim.vtypes import ensure_vtype
 
 EGO_ROUTE_AHEAD = 400.0  # the ego twin's SUMO route reaches at least this far ahead [m]
+ON_ROUTE = 2.5  # a pose this close to the twin's route is mapped onto the route [m]
+FREE_MATCH = 5.0  # else onto the nearest lane within this [m]
 
 
 def virtual_report(vid: str) -> EgoReport:
@@ -122,7 +124,8 @@ class EgoTwins:
             )
 
     def step_egos(self, moves: list[EgoMove], radius: float = 60.0) -> EgoStep:
-        """Place every ego (``moveToXY``, keepRoute 2), advance one step, report per ego.
+        """Place every ego (``moveToXY``: on its route, else anywhere), advance one step,
+        report per ego.
 
         Args:
             moves: one :class:`EgoMove` per ego.
@@ -134,12 +137,12 @@ class EgoTwins:
             if m.vid in virtual:
                 continue
             try:
-                veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
+                self._place(m)
             except self.api.TraCIException:
                 if m.vid in veh.getIDList():
                     raise
                 self._revive_ego(m)  # SUMO removed the twin: put it back, then move it
-                veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, 5.0)
+                veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, FREE_MATCH)
         report = self.step()
         hits: dict[str, list[tuple[str, str]]] = {}
         for collider, victim, kind in report.collisions:
@@ -177,6 +180,19 @@ class EgoTwins:
             watch = JunctionWatch(JunctionLogic.read(self.config.network), vid)
             self._watches[vid] = watch
         return watch
+
+    def _place(self, m: EgoMove) -> None:
+        """``moveToXY`` onto the twin's route where the pose is within ON_ROUTE of it
+        (keepRoute 1: where the lanes of several connections overlap in a junction, SUMO
+        then keeps the twin on the connection of its route), else onto the nearest lane
+        (keepRoute 2, the route replaced; see docs/simulation.md, junctions)."""
+        veh = self.api.vehicle
+        try:
+            veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 1, ON_ROUTE)
+        except self.api.TraCIException:
+            if m.vid not in veh.getIDList():
+                raise
+            veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, FREE_MATCH)
 
     def _revive_ego(self, m: EgoMove) -> None:
         """Put back an ego twin SUMO removed (a jam teleport after ``time_to_teleport`` of

@@ -89,8 +89,14 @@ class EgoVehicle:
         edge, lane = "", -1
         if self.pose is not None:
             info = self.road.lane(self.pose.lane)
-            if not info.internal:
-                edge, lane = info.road, info.index
+            if info.internal:
+                # inside a junction too, where the lanes of several connections overlap:
+                # without the hint SUMO may map the twin onto another connection than the one
+                # it drives; the hint is the lane of the front bumper (SUMO's reference point)
+                ahead = self.pose.s + h - info.length
+                if ahead > 0.0 and len(info.successors) == 1:
+                    info = self.road.lane(info.successors[0])
+            edge, lane = info.road, info.index
         return EgoMove(self.vid, fx, fy, float(sumo_angle_from_yaw(float(box.yaw))), edge, lane)
 
     def corners(self) -> np.ndarray:

@@ -68,6 +68,8 @@ class LanePath:
         while lanes[-1].startswith(":"):
             nxt = api.lane.getLinks(lanes[-1])[0]
             lanes.append(str(nxt[4]) if nxt[4] else str(nxt[0]))
+        self.lanes = tuple(lanes)
+        self.passage = float(sum(api.lane.getLength(k) for k in lanes[1:-1]))  # [m]
         parts = []
         for lane in lanes:
             shape = np.array(api.lane.getShape(lane))

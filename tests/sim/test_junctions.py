@@ -8,14 +8,16 @@ other vehicle.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 from any_networks import netgenerate_grid
-from junction_stage import Stage, find_pair
+from junction_stage import LanePath, Stage, find_pair, links
 
 from sumo_rl_drive.sim import SessionConfig, SumoSession, resolve_network
+from sumo_rl_drive.sim.egos import EgoMove
 from sumo_rl_drive.sim.engine import SumoEngine
 from sumo_rl_drive.sim.junctions import JunctionLogic, collision_fault
 
@@ -137,6 +139,8 @@ def test_turning_left_across_oncoming_traffic(staged: tuple[SumoEngine, Junction
             waited |= speed < 0.5
         else:
             speed = min(speed + 0.3, 8.0)
+        if stage.s > stage.path.stop_line + stage.path.passage + 10.0:
+            speed = 0.0  # across: stay on the road it turned into
     assert denied and waited
     assert stage.collisions == 0
     assert engine.api.vehicle.getRoadID("ego") == ego.to_edge
@@ -193,3 +197,32 @@ def test_view_names_the_links(staged: tuple[SumoEngine, JunctionLogic]) -> None:
         v = out.egos["ego"].junction
         if stage.ego_inside and stage.s < stage.path.stop_line + 2.0 and v is not None:
             assert v.inside and v.junction == logic.junction(ego.via)
+
+
+def test_twin_stays_on_the_connection_it_drives(staged: tuple[SumoEngine, JunctionLogic]) -> None:
+    """Through every junction passage (front bumper 0.5 m outside the lane, as in tight
+    turns), SUMO maps the twin onto the lanes of its own connection and keeps its route; freely
+    mapped (keepRoute 2 alone) it once jumped onto another connection ending on the same lane
+    and lost the route beyond."""
+    engine, logic = staged
+    api = engine.api
+    passages = [k for k in links(engine) if logic.junction(k.via) is not None]
+    assert len(passages) > 10
+    for link in passages:
+        engine.reset(1)
+        path = LanePath(api, link)
+        s = path.stop_line - 6.0
+        engine.add_ego("ego", link.from_lane, s, 5.0)
+        engine.set_ego_route("ego", [link.from_edge, link.to_edge])
+        own = set(path.lanes)
+        outside = {"r": 0.5, "R": 0.5, "l": -0.5, "L": -0.5}.get(link.direction, 0.0)
+        while s < path.stop_line + path.passage + 3.0:
+            s += 0.5
+            m = path.move("ego", s)
+            a = math.radians(m.angle)  # left of the heading: (-cos a, sin a)
+            engine.step_egos(
+                [EgoMove("ego", m.x - outside * math.cos(a), m.y + outside * math.sin(a), m.angle)]
+            )
+            assert api.vehicle.getLaneID("ego") in own, (link, s)
+            assert link.to_edge in api.vehicle.getRoute("ego"), (link, s)
+        api.vehicle.remove("ego")
