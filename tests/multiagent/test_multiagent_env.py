@@ -37,7 +37,10 @@ def _one_lane_no_traffic() -> MultiAgentDrivingEnv:
 
 def test_a_rear_end_crash_of_two_cars_is_an_ego_collision_and_the_third_goes_on() -> None:
     env = _one_lane_no_traffic()
-    env.reset(seed=0, options={"spawns": [0, 1, 10]})  # car_0 73.6 m behind car_1
+    _, first = env.reset(seed=0, options={"spawns": [0, 1, 10]})  # car_0 73.6 m behind car_1
+    gap = 3534.19 / 48 - env.cars["car_1"].ego.params.length  # bumper to bumper [m]
+    assert first["car_0"]["front_distance"] == pytest.approx(gap, abs=0.5)  # car_1 leads it
+    assert first["car_1"]["front_distance"] == 100.0  # nothing ahead within 100 m
     ids = env.session.local_engine.vehicle_ids()
     assert {"car_0", "car_1", "car_2"} <= set(ids)
     # car_0 floors it straight ahead on the straight bridge, the others stand braking
@@ -193,4 +196,16 @@ def test_network_replaces_the_map(task: str, network: str) -> None:
         if not env.agents:
             break
         env.step({a: env.action_space(a).sample() for a in env.agents})
+    env.close()
+
+
+def test_any_task_config_runs_with_several_cars_and_keeps_its_spaces() -> None:
+    cfg = load_scenario(scenario_path("CombinedControlPixels-v0"))  # alone in its own task
+    env = MultiAgentDrivingEnv(cfg, n_agents=2)
+    obs, _ = env.reset(seed=1)
+    for a in env.possible_agents:
+        assert obs[a]["image"].shape == (1, 84, 84) and obs[a]["vector"].shape == (5,)
+        assert env.observation_space(a).contains(obs[a])
+    ids = set(env.session.engine.vehicle_ids())
+    assert {"car_0", "car_1"} <= ids  # with two cars each gets a SUMO twin: they see each other
     env.close()

@@ -6,17 +6,17 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from sumo_rl_drive.multiagent import parallel_env
 from sumo_rl_drive.multiagent.record import record_multiagent
 from sumo_rl_drive.multiagent.render import SceneFrame
 
 TASK = "MultiAgentAdaptiveCombinedControl-v0"
+imageio = pytest.importorskip("imageio.v2")  # the video extra
 
 
 def test_four_cars_on_video(tmp_path: Path) -> None:
-    import imageio.v2 as imageio
-
     spawns = [0, 1, 2, 3]
     path = record_multiagent(TASK, 4, tmp_path / "v.mp4", steps=12, spawns=spawns, size=320)
     frames = [f for f in imageio.get_reader(str(path))]  # list() would ask its len(): inf
