@@ -241,16 +241,16 @@ def print_rows(rows: list[AgentStepRow], console: Any, policy: Policy = "random"
         "resets",
     ):  # fmt: skip
         t.add_column(col, justify="right")
-    same = 0.0
+    same = {r.task: r.agent_step_cpu_us for r in rows if r.agents == 0 and r.task in PAIRS}
+    block = {single: multi for multi, single in PAIRS.items()}
     for r in rows:
         kind = str(r.agents)
         if r.agents == 0:
             kind = "single, same scenario" if r.task in PAIRS else "single-agent task"
-            if r.task in PAIRS:
-                same = r.agent_step_cpu_us
+        base = same.get(r.task if r.task in PAIRS else block.get(r.task, ""), 0.0)
         t.add_row(
             r.task, kind, f"{r.mean_live:.1f}", f"{r.agent_steps_per_s:,.0f}",
             f"{r.agent_step_us:.0f}", f"{r.agent_step_cpu_us:.0f}",
-            f"{r.agent_step_cpu_us / same:.2f}" if same else "", str(r.resets),
+            f"{r.agent_step_cpu_us / base:.2f}" if base else "", str(r.resets),
         )  # fmt: skip
     console.print(t)
