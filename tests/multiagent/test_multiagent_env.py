@@ -209,3 +209,19 @@ def test_any_task_config_runs_with_several_cars_and_keeps_its_spaces() -> None:
     ids = set(env.session.engine.vehicle_ids())
     assert {"car_0", "car_1"} <= ids  # with two cars each gets a SUMO twin: they see each other
     env.close()
+
+
+def test_a_car_is_drawn_in_the_image_of_the_car_behind_it() -> None:
+    from sumo_rl_drive.render import GRAY
+
+    cfg = load_scenario(scenario_path("CombinedControlPixels-v0"))
+    cfg = cfg.model_copy(
+        update={"spawn": cfg.spawn.model_copy(update={"count": 200, "lanes": "all"})}
+    )  # points 17.7 m apart along the road, on the next lane each
+    env = MultiAgentDrivingEnv(cfg, n_agents=2)
+    near, _ = env.reset(seed=0, options={"spawns": [0, 1]})
+    far, _ = env.reset(seed=0, options={"spawns": [0, 100]})
+    env.close()
+    assert near["car_0"]["vector"].tolist() == far["car_0"]["vector"].tolist()
+    drawn = (near["car_0"]["image"] == GRAY.vehicle) & (far["car_0"]["image"] != GRAY.vehicle)
+    assert drawn.sum() > 20  # car_1's body, ahead on the next lane
