@@ -92,27 +92,9 @@ def _cmd_isolation(args: argparse.Namespace) -> int:
 
 
 def _cmd_multiagent_bench(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.multiagent.bench import PAIRS, bench_multiagent, print_rows
+    from sumo_rl_drive.multiagent.bench import run_cli
 
-    tasks = [t.split("/")[-1] for t in args.multiagent_tasks]
-    unknown = [t for t in tasks if t not in PAIRS]
-    if unknown:
-        raise ConfigError(
-            f"unknown multi-agent task(s) {', '.join(unknown)}; known: {', '.join(PAIRS)}"
-        )
-    if any(n < 1 or n > 16 for n in args.agents):
-        raise ConfigError(f"bench --agents: numbers of cars from 1 to 16, got {args.agents}")
-    rows = bench_multiagent(
-        tasks, tuple(args.agents), agent_steps=args.steps, rounds=args.rounds,
-        policy=args.multiagent_policy,
-    )  # fmt: skip
-    print_rows(rows, console, args.multiagent_policy)
-    if args.json:
-        Path(args.json).write_text(
-            json.dumps({"multiagent": [r.as_dict() for r in rows]}, indent=1)
-        )
-        console.print(f"wrote {args.json}")
-    return 0
+    return run_cli(args, console)
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:

@@ -254,3 +254,31 @@ def print_rows(rows: list[AgentStepRow], console: Any, policy: Policy = "random"
             f"{r.agent_step_cpu_us / base:.2f}" if base else "", str(r.resets),
         )  # fmt: skip
     console.print(t)
+
+
+def run_cli(args: Any, console: Any) -> int:
+    """``sumo-rl-drive bench --multiagent`` (``args``: the bench command's arguments)."""
+    import json
+    from pathlib import Path
+
+    from sumo_rl_drive.errors import ConfigError
+
+    tasks = [t.split("/")[-1] for t in args.multiagent_tasks]
+    unknown = [t for t in tasks if t not in PAIRS]
+    if unknown:
+        raise ConfigError(
+            f"unknown multi-agent task(s) {', '.join(unknown)}; known: {', '.join(PAIRS)}"
+        )
+    if any(n < 1 or n > 16 for n in args.agents):
+        raise ConfigError(f"bench --agents: numbers of cars from 1 to 16, got {args.agents}")
+    rows = bench_multiagent(
+        tasks, tuple(args.agents), agent_steps=args.steps, rounds=args.rounds,
+        policy=args.multiagent_policy,
+    )  # fmt: skip
+    print_rows(rows, console, args.multiagent_policy)
+    if args.json:
+        Path(args.json).write_text(
+            json.dumps({"multiagent": [r.as_dict() for r in rows]}, indent=1)
+        )
+        console.print(f"wrote {args.json}")
+    return 0

@@ -43,6 +43,7 @@ def record_multiagent(
         env.reset(seed=seed, options=options)
         for a, c in controllers.items():
             c.reset(env.cars[a])
+        writer: Any
         with imageio.get_writer(str(path), fps=FPS, codec="libx264", quality=7) as writer:
             for step in range(steps + 1):
                 speeds = "  ".join(f"{c.state.speed_kmh:3.0f}" for c in env.live_cars)
