@@ -75,7 +75,8 @@ def check_collision(
     pose: LanePose | None = None,
     boxes: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> Collision:
-    """Collision of the ego box with a neighbour (same level only), the road edge, or per SUMO.
+    """Collision of the ego box with a neighbour (same level only), the road edge, or per SUMO
+    (but for SUMO's reports of a collision with another learning car: the boxes decide).
 
     Off road means a corner of the ego's body lies outside the drivable area (lanes and
     junctions) of the ego's level; ``pose`` (the ego centre's lane pose) speeds that up.
@@ -96,6 +97,11 @@ def check_collision(
             continue
         if other in neighbours.ids:
             kind = _kind_of(neighbours.types[neighbours.ids.index(other)])
+            if kind is CollisionKind.EGO:
+                # both bodies are ours and the box test above found no overlap: SUMO judges
+                # by its lane assignment of the two twins, which can put two cars driving
+                # side by side on one lane (measured on the underpass of highway_eight)
+                continue
         else:
             kind = (
                 CollisionKind.OBSTACLE if other.startswith("obstacle.") else CollisionKind.VEHICLE
