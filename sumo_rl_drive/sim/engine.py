@@ -107,7 +107,7 @@ class SumoEngine(EgoTwins):
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
-        self._raw_calls = False  # a raw call since the last reload
+        self._raw_calls = False  # a raw call or a plain vehicle since the last reload
         self.reload_every_episode = False  # True: no loadState shortcut (for comparisons)
         self._clean = CleanState()  # the state right after a reload
         self._empty = False  # no vehicle entered SUMO, and no raw call, since the last load
@@ -189,13 +189,16 @@ class SumoEngine(EgoTwins):
         self._traffic_config = episode.traffic
         self._front_config = {c.vid: c.front_vehicle for c in episode.cars}
         self._obstacle_config = {c.vid: c.obstacles for c in episode.cars}
-        if self.traffic.stats.spawned:  # the episode that ends had traffic
+        had_traffic = self.traffic.stats.spawned > 0  # the episode that ends
+        if had_traffic:
             self._empty = False
         if self._empty and episode.traffic.empty and not any(c.twin for c in episode.cars):
             # nothing in SUMO changed since the last load and nothing will: no reload
             self.seeds = EpisodeSeeds(episode.seed)
             self._begin_episode()
-        elif episode.traffic.empty and not (self.reload_every_episode or self._raw_calls):
+        elif episode.traffic.empty and not (
+            self.reload_every_episode or self._raw_calls or had_traffic
+        ):  # traffic may leave traces over loadState (docs/simulation.md): after it, reload
             self._restore_clean(episode.seed)
         else:
             self.reset(episode.seed)
@@ -282,6 +285,7 @@ class SumoEngine(EgoTwins):
             self.topology.edge(e)
         self._refuse_with_virtual_egos(f"vehicle {vid!r}")
         self._empty = False
+        self._raw_calls = self._raw_calls or not ego  # may be pending: reload next episode
         if f"{edges[0]}_{lane}" not in self.topology.lanes:  # absent, or not for cars
             raise UnknownIdError("lane", f"{edges[0]}_{lane}", self.topology.lanes, "the network")
         rid = f"route.{vid}"
