@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make docker-smoke`: the image runs the main job, a study and a report, as the calling user, and
 # the results land on the host. Runs (each a fresh container, --network none):
-#   train --steps 2000                       -> runs/LaneKeeping-v0/sac/seed0/ finished
+#   train --steps 2000 --threads 1           -> runs/LaneKeeping-v0/sac/seed0/ finished
 #   study train/studies/smoke.yaml --workers 2   -> its 8 runs finished (runs/<task>/<algo>/)
 #   report /runs                              -> runs/report/report.md and figures
 # and checks that numba compiled nothing in the containers (the kernels come from the image)
@@ -33,10 +33,14 @@ assert (folder / "model.zip").is_file() and (folder / "evaluations.csv").is_file
 assert result["steps"] == steps, (result["steps"], steps)
 EOF
 }
+# (with Docker's vfs storage driver every container start copies the whole image: minutes)
 echo "image $IMAGE: $(docker image inspect "$IMAGE" --format '{{.Size}}' | awk '{printf "%.0f MB", $1 / 1e6}'); results in $runs"
 
 start=$(date +%s)
-run train --steps 2000 || fail "train exited $?"
+# one torch thread, as the study's runs have (resources.cpus: 1): on the busy 2-core machine two
+# OpenMP threads made each small SAC update 30-60x slower (the image is not the cause: the
+# same happens outside it)
+run train --steps 2000 --threads 1 || fail "train exited $?"
 finished "$runs/LaneKeeping-v0/sac/seed0" 2000
 echo "train: $(( $(date +%s) - start )) s"
 
