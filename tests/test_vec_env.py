@@ -3,6 +3,9 @@ memory; the same results as the same envs stepped one by one in a DummyVecEnv.""
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -78,3 +81,23 @@ def test_no_workers_keeps_the_envs_here_and_bad_counts_are_refused() -> None:
         make_vec_env("LaneKeeping-v0", 0)
     with pytest.raises(ConfigError, match="n_workers must be >= 0"):
         make_vec_env("LaneKeeping-v0", 2, n_workers=-1)
+
+
+def test_a_plain_script_without_main_guard_trains_on_several_envs(tmp_path: Path) -> None:
+    """The workers are interpreters of their own: the script's body runs once, and an SB3
+    example pasted as-is trains."""
+    script = tmp_path / "plain.py"
+    script.write_text(
+        "from stable_baselines3 import SAC\n"
+        "from sumo_rl_drive.vec_env import make_vec_env\n"
+        'print("body", flush=True)\n'
+        'env = make_vec_env("LaneKeeping-v0", 4)\n'
+        'SAC("MlpPolicy", env, learning_starts=20, batch_size=8).learn(60)\n'
+        'print("trained", env.num_envs)\n'
+        "env.close()\n"
+    )
+    done = subprocess.run(
+        [sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=600
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert done.stdout.split() == ["body", "trained", "4"]
