@@ -40,6 +40,8 @@ class EnvBenchRow:
     with_resets_us: float = math.nan  # (all steps + all resets) / steps [µs]
     vehicles: float = 0.0  # mean number of vehicles in SUMO during the timed steps
     pixels: bool = False  # a pixel observation (its target allows for rendering)
+    cpu_with_resets_us: float = math.nan  # this process's CPU time per step, resets included
+    floor_cpu_us: float = math.nan  # the floor in this process's CPU time [µs]
 
     @property
     def steps_per_s(self) -> float:
@@ -50,6 +52,12 @@ class EnvBenchRow:
     def steps_per_s_with_resets(self) -> float:
         """Steps per second a learner sees: resets included."""
         return 1e6 / self.with_resets_us
+
+    @property
+    def cpu_steps_per_s_with_resets(self) -> float:
+        """Steps per second of this process's CPU time, resets included: what the env costs
+        when the machine is shared (wall-clock figures then swing with the other jobs)."""
+        return 1e6 / self.cpu_with_resets_us
 
     @property
     def target_step_us(self) -> float:
@@ -63,6 +71,7 @@ class EnvBenchRow:
         d = asdict(self)
         d["steps_per_s"] = self.steps_per_s
         d["steps_per_s_with_resets"] = self.steps_per_s_with_resets
+        d["cpu_steps_per_s_with_resets"] = self.cpu_steps_per_s_with_resets
         d["vs_floor"] = self.step_us / self.floor_step_us
         d["target_step_us"] = self.target_step_us
         d["over_floor_us"] = self.step_us - self.floor_step_us
@@ -71,11 +80,11 @@ class EnvBenchRow:
 
 def libsumo_floor(
     network: str, steps: int, lane: str, vehicles: int = 1, traffic: TrafficConfig | None = None
-) -> float:
+) -> tuple[float, float]:
     """µs per step of the least any env on SUMO must do for the scene: move one vehicle
     (``moveToXY``, keepRoute 2) and ``simulationStep``, with ``vehicles`` vehicles in SUMO
     (the moved one included; the others SUMO-driven background traffic with the settings
-    of ``traffic``)."""
+    of ``traffic``); returns (wall-clock, CPU time of this process) per step [µs]."""
     base = traffic or TrafficConfig()
     others = base.model_copy(update={"count": max(int(vehicles) - 1, 0)})
     with SumoSession(network, seed=0) as s:
@@ -91,12 +100,12 @@ def libsumo_floor(
         dx = 0.1 * math.sin(math.radians(angle))  # to and fro by 0.1 m: never "waiting"
         dy = 0.1 * math.cos(math.radians(angle))
         move, step = api.vehicle.moveToXY, api.simulationStep
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         for i in range(steps):
             k = i % 2
             move("floor", "", -1, x + k * dx, y + k * dy, angle, 2, 5.0)
             step()
-        return 1e6 * (time.perf_counter() - t) / steps
+        return 1e6 * (time.perf_counter() - t) / steps, 1e6 * (time.process_time() - c) / steps
 
 
 def warm_up(env: Any, seed: int) -> None:
@@ -111,6 +120,14 @@ def warm_up(env: Any, seed: int) -> None:
 def _sumo_vehicles(env: Any) -> int:
     """Vehicles in the env's SUMO now (its session runs in this process in the bench)."""
     return int(env.session.local_engine.api.vehicle.getIDCount())
+
+
+def _count_cost(env: Any, n: int = 200) -> float:
+    """CPU time of one :func:`_sumo_vehicles` call [s] (taken out of the CPU figure)."""
+    c = time.process_time()
+    for _ in range(n):
+        _sumo_vehicles(env)
+    return (time.process_time() - c) / n
 
 
 def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
@@ -130,8 +147,9 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
         env.reset(seed=seed)
         reset_times.append(time.perf_counter() - t)
         step_time, counted = 0.0, []
-        for i in range(steps):
-            action = env.action_space.sample()
+        actions = [env.action_space.sample() for _ in range(steps)]  # drawn outside the timing
+        cpu = time.process_time()
+        for i, action in enumerate(actions):
             t = time.perf_counter()
             _, _, term, trunc, _ = env.step(action)
             step_time += time.perf_counter() - t
@@ -141,12 +159,13 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
                 t = time.perf_counter()
                 env.reset()
                 reset_times.append(time.perf_counter() - t)
+        cpu = time.process_time() - cpu - len(counted) * _count_cost(env)
         network, traffic = env.config.network, env.config.traffic
         lane, pixels = env.spawns[0][0], bool(env.config.pixels)
     finally:
         env.close()
     vehicles = statistics.fmean(counted)
-    floor = libsumo_floor(network, steps, lane, max(1, round(vehicles)), traffic)
+    floor, floor_cpu = libsumo_floor(network, steps, lane, max(1, round(vehicles)), traffic)
     return EnvBenchRow(
         task,
         steps,
@@ -157,4 +176,6 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
         with_resets_us=1e6 * (step_time + sum(reset_times[1:])) / steps,
         vehicles=vehicles,
         pixels=pixels,
+        cpu_with_resets_us=1e6 * cpu / steps,
+        floor_cpu_us=floor_cpu,
     )
