@@ -69,3 +69,18 @@ def test_run_settings_of_multi_agent_tasks() -> None:
     spec = RunSpec(task=ACC, agents=4)
     assert spec.hyperparameter_task == "AdaptiveCombinedControl-v0"
     assert spec.hyperparameters() == RunSpec(task="AdaptiveCombinedControl-v0").hyperparameters()
+
+
+def test_train_cli_needs_agents_for_a_multi_agent_task(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    cli = [sys.executable, "-m", "sumo_rl_drive.cli", "train", "--out", str(tmp_path)]
+    for extra, message in (
+        (["--task", ACC], "multi-agent task: give the number of cars"),
+        (["--task", "LaneKeeping-v0", "--agents", "2"], "single-agent task"),
+    ):
+        done = subprocess.run([*cli, *extra], capture_output=True, text=True, timeout=300)
+        assert done.returncode != 0
+        assert message in done.stderr + done.stdout
+        assert "Traceback" not in done.stderr
