@@ -42,6 +42,7 @@ class EnvBenchRow:
     pixels: bool = False  # a pixel observation (its target allows for rendering)
     cpu_with_resets_us: float = math.nan  # this process's CPU time per step, resets included
     floor_cpu_us: float = math.nan  # the floor in this process's CPU time [µs]
+    floor_vehicles: float = math.nan  # mean vehicles in SUMO during the floor's steps
 
     @property
     def steps_per_s(self) -> float:
@@ -80,11 +81,12 @@ class EnvBenchRow:
 
 def libsumo_floor(
     network: str, steps: int, lane: str, vehicles: int = 1, traffic: TrafficConfig | None = None
-) -> tuple[float, float]:
+) -> tuple[float, float, float]:
     """µs per step of the least any env on SUMO must do for the scene: move one vehicle
     (``moveToXY``, keepRoute 2) and ``simulationStep``, with ``vehicles`` vehicles in SUMO
     (the moved one included; the others SUMO-driven background traffic with the settings
-    of ``traffic``); returns (wall-clock, CPU time of this process) per step [µs]."""
+    of ``traffic``, kept at their number between timed blocks of 10 steps); returns the
+    wall-clock and CPU time of this process per step [µs] and the mean vehicle count."""
     base = traffic or TrafficConfig()
     others = base.model_copy(update={"count": max(int(vehicles) - 1, 0)})
     with SumoSession(network, seed=0) as s:
@@ -100,12 +102,22 @@ def libsumo_floor(
         dx = 0.1 * math.sin(math.radians(angle))  # to and fro by 0.1 m: never "waiting"
         dy = 0.1 * math.cos(math.radians(angle))
         move, step = api.vehicle.moveToXY, api.simulationStep
-        t, c = time.perf_counter(), time.process_time()
-        for i in range(steps):
-            k = i % 2
-            move("floor", "", -1, x + k * dx, y + k * dy, angle, 2, 5.0)
+        while round(api.simulation.getTime() * 10) % 10:  # whole seconds: traffic upkeep
             step()
-        return 1e6 * (time.perf_counter() - t) / steps, 1e6 * (time.process_time() - c) / steps
+        wall = cpu = 0.0
+        counts = []
+        for i in range(0, steps, 10):
+            t, c = time.perf_counter(), time.process_time()
+            for j in range(i, min(i + 10, steps)):
+                k = j % 2
+                move("floor", "", -1, x + k * dx, y + k * dy, angle, 2, 5.0)
+                step()
+            wall += time.perf_counter() - t
+            cpu += time.process_time() - c
+            # untimed: the traffic keeps its number (routes extended, arrivals replaced)
+            e.traffic.after_step(tuple(api.simulation.getArrivedIDList()))
+            counts.append(api.vehicle.getIDCount())
+        return 1e6 * wall / steps, 1e6 * cpu / steps, statistics.fmean(counts)
 
 
 def warm_up(env: Any, seed: int) -> None:
@@ -165,7 +177,9 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
     finally:
         env.close()
     vehicles = statistics.fmean(counted)
-    floor, floor_cpu = libsumo_floor(network, steps, lane, max(1, round(vehicles)), traffic)
+    floor, floor_cpu, floor_vehicles = libsumo_floor(
+        network, steps, lane, max(1, round(vehicles)), traffic
+    )
     return EnvBenchRow(
         task,
         steps,
@@ -178,4 +192,5 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
         pixels=pixels,
         cpu_with_resets_us=1e6 * cpu / steps,
         floor_cpu_us=floor_cpu,
+        floor_vehicles=floor_vehicles,
     )
