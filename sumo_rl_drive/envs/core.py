@@ -153,6 +153,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
         )
         self.agent = self.new_agent(EGO, streams="env")
         self._virtual = virtual_report(EGO)  # SUMO's report of an ego without a twin
+        self._solo = self.config.solo  # (a frozen config: computed once, read every step)
         self.observation_builder = self.agent.observation_builder
         self.reward_fn = self.agent.reward_fn
         self.observation_space = self.observation_builder.space()
@@ -244,7 +245,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
         assert self.session is not None
         engine = self.session.engine
         try:
-            if self.config.solo:  # 2. simulate (no SUMO twin: nothing in SUMO to move or read)
+            if self._solo:  # 2. simulate (no SUMO twin: nothing in SUMO to move or read)
                 report = self._virtual
             else:
                 report = engine.step_egos([move], self.config.neighbour_radius).egos[EGO]
