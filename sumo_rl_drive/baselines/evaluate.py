@@ -64,12 +64,16 @@ def run(task: str, seeds: Sequence[int]) -> list[Episode]:
 
     env = gym.make(f"sumo_rl_drive/{task}", sim_isolation="inprocess")
     baseline = make_baseline(task)
+    from sumo_rl_drive.envs.core import DrivingEnv
+
     core = env.unwrapped
+    assert isinstance(core, DrivingEnv), type(core)
     out = []
     try:
         for seed in seeds:
             env.reset(seed=seed)
             baseline.reset(env)
+            assert core.session is not None  # started by reset
             engine = core.session.local_engine
             watch = JunctionWatch(JunctionLogic.read(core.net_path), "ego")
             twin = "ego" in engine.api.vehicle.getIDList()

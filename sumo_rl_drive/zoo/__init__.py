@@ -28,6 +28,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from sumo_rl_drive.zoo.args import COMMANDS, ZooArgumentError, zoo_argv
 from sumo_rl_drive.zoo.logs import export_run, export_runs
@@ -60,12 +61,15 @@ def register(cpu_search: bool = False) -> None:
     from sumo_rl_drive.zoo.manager import ExperimentManager
     from sumo_rl_drive.zoo.samplers import CONVERTERS, SAMPLERS, ZOO_SAMPLERS, cpu_sized
 
+    # rl_zoo3's tables are typed after their first entries; ours take any sampler/converter
+    converters: dict[str, Any] = opt.HYPERPARAMS_CONVERTER
+    samplers: dict[str, Any] = opt.HYPERPARAMS_SAMPLER
     for key in ZOO_ADDITIONS:
         rl_zoo3.utils.ALGOS[key] = ALGORITHMS[key]
-        opt.HYPERPARAMS_CONVERTER[key] = CONVERTERS[key]
+        converters[key] = CONVERTERS[key]
     for key in ALGORITHMS:
         sampler = SAMPLERS[key] if key in SAMPLERS else ZOO_SAMPLERS[key]
-        opt.HYPERPARAMS_SAMPLER[key] = cpu_sized(sampler) if cpu_search else sampler
+        samplers[key] = cpu_sized(sampler) if cpu_search else sampler
     rl_zoo3.train.ExperimentManager = ExperimentManager  # type: ignore[misc]
 
 
