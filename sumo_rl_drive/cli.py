@@ -518,6 +518,7 @@ def _add_zoo_parser(sub: Any) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     from sumo_rl_drive.envs import ENVS
+    from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
     from sumo_rl_drive.sim import BUNDLED_MAPS
 
     maps = list(BUNDLED_MAPS)
@@ -595,7 +596,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--multiagent-tasks",
         nargs="*",
-        default=["MultiAgentAdaptiveCombinedControl-v0", "MultiAgentAdaptiveNavigation-v0"],
+        default=list(MULTIAGENT_ENVS),
     )
     bench.add_argument(
         "--reset-options", action="store_true", help="also compare the reset mechanisms"

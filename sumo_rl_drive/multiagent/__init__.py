@@ -33,8 +33,7 @@ MULTIAGENT_ENVS: dict[str, str] = {
 # multi-agent task -> the single-agent task it is built from (its hyperparameter files, its
 # baseline controller, its bench comparison)
 SINGLE_AGENT_TASK: dict[str, str] = {
-    "MultiAgentAdaptiveCombinedControl-v0": "AdaptiveCombinedControl-v0",
-    "MultiAgentAdaptiveNavigation-v0": "AdaptiveNavigation-v0",
+    task: task.removeprefix("MultiAgent") for task in MULTIAGENT_ENVS
 }
 
 
