@@ -3,7 +3,7 @@
 # the results land on the host. Runs (each a fresh container, --network none):
 #   train --steps 2000 --threads 1           -> runs/LaneKeeping-v0/sac/seed0/ finished
 #   study train/studies/smoke.yaml --workers 2   -> its 8 runs finished (runs/<task>/<algo>/)
-#   report /runs                              -> runs/report/report.md and figures
+#   report /runs                              -> runs/report/report.md and figures/
 # and checks that numba compiled nothing in the containers (the kernels come from the image)
 # and that every file under runs/ belongs to the calling user.
 #
@@ -58,13 +58,19 @@ echo "study: $(( $(date +%s) - start )) s"
 start=$(date +%s)
 run report /runs || fail "report exited $?"
 [ -s "$runs/report/report.md" ] || fail "no report at runs/report/report.md"
-ls "$runs"/report/*.png >/dev/null 2>&1 || fail "the report has no figures"
+for task in LaneKeeping-v0 CruiseControl-v0 LaneKeepingPixels-v0; do
+    grep -q "$task" "$runs/report/report.md" || fail "the report leaves out $task"
+    [ -s "$runs/report/figures/${task}_learning_steps.png" ] || fail "no learning curve of $task"
+done
 echo "report: $(( $(date +%s) - start )) s"
 
-if grep -h "\[cache\] data saved" "$out"/*.log; then
+# the containers' output and the study runs' own logs (each run is a process of its own)
+if grep -h "\[cache\] data saved" "$out"/*.log "$runs"/*/*/seed*.log; then
     fail "numba compiled kernels in a container (above); the image should carry them"
 fi
 grep -q "\[cache\] data loaded" "$out/train.log" || fail "numba loaded no cached kernel"
+grep -q "\[cache\] data loaded" "$runs/CruiseControl-v0/sac/seed0.log" \
+    || fail "a study run loaded no cached kernel"
 others=$(find "$runs" \( ! -uid "$uid" -o ! -gid "$gid" \) | head -n 5)
 [ -z "$others" ] || fail "files not owned by $uid:$gid: $others"
 echo "docker-smoke passed: $(find "$runs" -type f | wc -l) files under $runs, all owned by $uid:$gid"
