@@ -1,6 +1,7 @@
-"""Smoke runs through rl-zoo3's own train, enjoy and optimize (``sumo_rl_drive.zoo``): SAC and
-IQN on a vector and a pixel task, and a search of 2 trials. Each runs as a user's plain script
-(no main guard) in its own process: one SUMO per process."""
+"""Smoke runs through rl-zoo3's own train, enjoy and optimize: SAC and IQN on a vector and a
+pixel task, and a search of 2 trials, through ``sumo_rl_drive.zoo.run``, the console script's
+``sumo-rl-drive zoo`` and (SAC) rl-zoo3's own modules with our file. Each runs as a user's
+plain script (no main guard) in its own process: one SUMO per process."""
 
 from __future__ import annotations
 
@@ -19,17 +20,36 @@ import optuna
 from stable_baselines3.common.monitor import load_results
 
 from sumo_rl_drive.algos import ALGORITHMS, ImageVectorExtractor
+from sumo_rl_drive.envs import ENVS, NAMESPACE
+from sumo_rl_drive.zoo import zoo_conf_path
 
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _script(cwd: Path, *commands: list[str]) -> str:
-    """Run ``sumo_rl_drive.zoo.run(command, args)`` for each command in one fresh process."""
-    lines = ["from sumo_rl_drive.zoo import run"]
-    lines += [f"run({command[0]!r}, {command[1:]!r})" for command in commands]
+def _line(mode: str, command: list[str]) -> str:
+    """One call of a zoo command: through ``sumo_rl_drive.zoo.run`` (``run``), the console
+    script's ``main`` (``cli``), or rl-zoo3's own module with our files (``plain``)."""
+    if mode == "run":
+        return f"from sumo_rl_drive.zoo import run; run({command[0]!r}, {command[1:]!r})"
+    if mode == "cli":
+        return f"from sumo_rl_drive.cli import main; assert main({['zoo', *command]!r}) == 0"
+    module = "enjoy" if command[0] == "enjoy" else "train"
+    args = [a if a not in ENVS else f"{NAMESPACE}/{a}" for a in command[1:]]
+    args += ["--gym-packages", "sumo_rl_drive"]
+    if module == "train":
+        args += ["--conf-file", str(zoo_conf_path(command[command.index("--algo") + 1]))]
+    return (
+        f"import sys, rl_zoo3.{module} as m; sys.argv = ['rl_zoo3.{module}', *{args!r}]; "
+        f"m.{module}()"
+    )
+
+
+def _script(cwd: Path, mode: str, *commands: list[str]) -> str:
+    """Run the zoo commands one after the other in one fresh process, as a plain script."""
+    code = "\n".join(_line(mode, command) for command in commands)
     env = {**os.environ, "PYTHONPATH": str(REPO), "MPLBACKEND": "Agg"}
     proc = subprocess.run(
-        [sys.executable, "-c", "\n".join(lines)],
+        [sys.executable, "-c", code],
         cwd=cwd,
         env=env,
         capture_output=True,
@@ -47,7 +67,13 @@ def _run_folder(logs: Path, algo: str, task: str) -> Path:
 
 
 def _train_and_enjoy(
-    tmp_path: Path, algo: str, task: str, steps: int, params: list[str], eval_freq: int
+    tmp_path: Path,
+    algo: str,
+    task: str,
+    steps: int,
+    params: list[str],
+    eval_freq: int,
+    mode: str = "run",
 ) -> tuple[Path, str]:
     common = ["--algo", algo, "--env", task, "--num-threads", "1"]
     train = ["train", *common, "-n", str(steps), "-f", "logs", "--seed", "3"]
@@ -55,7 +81,7 @@ def _train_and_enjoy(
     train += ["--eval-env-kwargs", "max_episode_steps:40", "-params", *params]
     enjoy = ["enjoy", *common, "-f", "logs", "-n", "45", "--no-render"]
     enjoy += ["--env-kwargs", "max_episode_steps:20"]
-    out = _script(tmp_path, train, enjoy)
+    out = _script(tmp_path, mode, train, enjoy)
     return _run_folder(tmp_path / "logs", algo, task), out
 
 
@@ -70,7 +96,7 @@ def _check_enjoyed(out: str) -> None:
 
 def test_sac_on_a_vector_task(tmp_path: Path) -> None:
     folder, out = _train_and_enjoy(
-        tmp_path, "sac", "LaneKeeping-v0", 200, ["learning_starts:100"], eval_freq=100
+        tmp_path, "sac", "LaneKeeping-v0", 200, ["learning_starts:100"], 100, mode="cli"
     )
     saved = (folder / "sumo_rl_drive-LaneKeeping-v0" / "config.yml").read_text()
     config = dict(yaml.load(saved, Loader=yaml.UnsafeLoader))  # rl-zoo3 dumps an OrderedDict
@@ -103,10 +129,11 @@ def _extractors(model: object) -> list[type]:
     return [type(m) for m in model.policy.modules() if isinstance(m, ImageVectorExtractor)]  # type: ignore[attr-defined]
 
 
-@pytest.mark.parametrize("algo", ["sac", "iqn"])
-def test_on_a_pixel_task_with_the_dict_extractor(algo: str, tmp_path: Path) -> None:
+# SAC through rl-zoo3's own modules with our file (it knows SAC), IQN through ours
+@pytest.mark.parametrize(("algo", "mode"), [("sac", "plain"), ("iqn", "run")])
+def test_on_a_pixel_task_with_the_dict_extractor(algo: str, mode: str, tmp_path: Path) -> None:
     params = ["learning_starts:40", "buffer_size:1000", "batch_size:8"]
-    folder, out = _train_and_enjoy(tmp_path, algo, "LaneKeepingPixels-v0", 60, params, eval_freq=-1)
+    folder, out = _train_and_enjoy(tmp_path, algo, "LaneKeepingPixels-v0", 60, params, -1, mode)
     model = ALGORITHMS[algo].load(folder / "sumo_rl_drive-LaneKeepingPixels-v0.zip", device="cpu")
     assert _extractors(model), "the pixel task's ImageVectorExtractor"
     assert set(model.observation_space.spaces) == {"image", "vector"}
@@ -120,7 +147,7 @@ def test_optimize_two_trials(tmp_path: Path) -> None:
     args += ["--eval-env-kwargs", "max_episode_steps:30", "--pruner", "none", "--seed", "4"]
     args += ["--num-threads", "1", "--no-optim-plots", "-f", "logs", "--cpu-search"]
     args += ["--storage", str(storage), "--study-name", "smoke", "-params", "learning_starts:50"]
-    _script(tmp_path, ["optimize", *args])
+    _script(tmp_path, "run", ["optimize", *args])
     journal = optuna.storages.JournalStorage(
         optuna.storages.journal.JournalFileBackend(str(storage))
     )
