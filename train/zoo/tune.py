@@ -46,8 +46,8 @@ STUDIES: tuple[Study, ...] = (
     Study("LaneKeeping-v0", "sac", 6, 5_000, 3, 2, 500, 10_000, (0,), 5),
     Study("CruiseControl-v0", "iqn", 8, 4_000, 4, 3, 280, 10_000, (0,), 10),
 )
-"""Sized for about 35 minutes of search on 2 shared cores (measured: SAC 30-50, IQN 40-50
-steps/s there while other jobs ran)."""
+"""Sized for about 35 minutes of search on 2 shared cores; on 2026-12-15 the SAC study took 25
+minutes and the IQN study was stopped after 4 trials (21 minutes): docs/experiments/zoo.md."""
 
 
 def _name(study: Study) -> str:
