@@ -91,6 +91,25 @@ def _cmd_isolation(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_vec_bench(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.vec_bench import bench_vec
+
+    rows = bench_vec(args.vec_tasks, env_steps=args.steps, rounds=args.rounds)
+    t = Table(
+        title=f"vectorised envs against one env in this process (random actions, resets "
+        f"included, median of {args.rounds} interleaved rounds)"
+    )
+    for col in ("task", "configuration", "env-steps/s", "×"):
+        t.add_column(col, justify="right")
+    for r in rows:
+        t.add_row(r.task, r.configuration, f"{r.steps_per_s:,.0f}", f"{r.ratio:.2f}")
+    console.print(t)
+    if args.json:
+        Path(args.json).write_text(json.dumps({"vec": [r.as_dict() for r in rows]}, indent=2))
+        console.print(f"wrote {args.json}")
+    return 0
+
+
 def _cmd_multiagent_bench(args: argparse.Namespace) -> int:
     from sumo_rl_drive.multiagent.bench import run_cli
 
@@ -102,6 +121,8 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         return _cmd_multiagent_bench(args)
     if args.soak:
         return _cmd_soak(args)
+    if args.vec:
+        return _cmd_vec_bench(args)
     if args.isolation:
         return _cmd_isolation(args)
     from sumo_rl_drive.bench import bench_against_peer, bench_reset_options, bench_sim
@@ -568,6 +589,13 @@ def build_parser() -> argparse.ArgumentParser:
         default="auto",
         help="where the soak run's SUMO runs (the env's sim_isolation)",
     )
+    bench.add_argument(
+        "--vec",
+        action="store_true",
+        help="instead: vectorised envs (SubprocVecEnv, make_vec_env) against one env in this "
+        "process, --steps env-steps each",
+    )
+    bench.add_argument("--vec-tasks", nargs="*", default=["LaneKeeping-v0", "LaneKeepingPixels-v0"])
     bench.add_argument(
         "--isolation",
         action="store_true",
