@@ -92,9 +92,10 @@ def _cmd_isolation(args: argparse.Namespace) -> int:
 
 
 def _cmd_vec_bench(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.vec_bench import bench_vec
+    from sumo_rl_drive.vec_bench import DEFAULT_TASKS, bench_vec
 
-    rows = bench_vec(args.vec_tasks, env_steps=args.steps, rounds=args.rounds)
+    tasks = args.vec_tasks or DEFAULT_TASKS
+    rows = bench_vec(tasks, env_steps=args.steps, rounds=args.rounds)
     t = Table(
         title=f"vectorised envs against one env in this process (random actions, resets "
         f"included, median of {args.rounds} interleaved rounds)"
@@ -595,7 +596,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="instead: vectorised envs (SubprocVecEnv, make_vec_env) against one env in this "
         "process, --steps env-steps each",
     )
-    bench.add_argument("--vec-tasks", nargs="*", default=["LaneKeeping-v0", "LaneKeepingPixels-v0"])
+    bench.add_argument(
+        "--vec-tasks", nargs="*", help="with --vec (default: LaneKeeping-v0 and its pixel variant)"
+    )
     bench.add_argument(
         "--isolation",
         action="store_true",

@@ -26,7 +26,10 @@ from typing import Any
 
 import numpy as np
 
-DEFAULT_TASKS = ("LaneKeeping-v0", "LaneKeepingPixels-v0")
+from sumo_rl_drive.envs.lane_keeping import LaneKeepingEnv, LaneKeepingPixelsEnv
+
+DEFAULT_TASKS = (LaneKeepingEnv.TASK, LaneKeepingPixelsEnv.TASK)
+"""a vector and a pixel task without other road users (the ids come from ``envs.ENVS``)"""
 BASELINE = "1 env, this process"
 
 
