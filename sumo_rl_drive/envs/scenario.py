@@ -77,6 +77,27 @@ def load_scenario(path: str | os.PathLike[str], check_network: bool = True) -> T
 FINITE_EXEMPT = frozenset({"max_offset"})  # keys that may be .inf ("none")
 
 
+def task_config(
+    task: str,
+    scenario: str | os.PathLike[str] | None,
+    network: str | os.PathLike[str] | None,
+    config: TaskConfig | None,
+    unexpected: dict[str, object],
+) -> TaskConfig:
+    """A task env's configuration: ``config`` as given, else the ``scenario`` file, else the
+    task's bundled file (the network is checked only where ``network`` does not replace it).
+
+    Raises:
+        TypeError: ``unexpected`` holds constructor arguments the task does not take.
+    """
+    if unexpected:
+        raise TypeError(f"{task}: unexpected arguments {sorted(unexpected)}")
+    if config is not None:
+        return config
+    path = scenario if scenario is not None else scenario_path(task)
+    return load_scenario(path, check_network=network is None)
+
+
 def _non_finite(data: object, key: str = "") -> list[tuple[str, str]]:
     """(key, reason) for every NaN or infinite number in the raw YAML data."""
     found: list[tuple[str, str]] = []

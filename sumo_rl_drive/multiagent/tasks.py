@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 from sumo_rl_drive.envs import task_of_class
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.core import Isolation
-from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
+from sumo_rl_drive.envs.scenario import task_config
 from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
 from sumo_rl_drive.multiagent.driving import MultiAgentDrivingEnv
 
@@ -49,11 +49,7 @@ class MultiAgentTaskEnv(MultiAgentDrivingEnv):
         sim_timeout: float = 10.0,
         **unexpected: Any,
     ) -> None:
-        if unexpected:
-            raise TypeError(f"{self.TASK}: unexpected arguments {sorted(unexpected)}")
-        if config is None:
-            path = scenario if scenario is not None else scenario_path(self.TASK)
-            config = load_scenario(path, check_network=network is None)
+        config = task_config(self.TASK, scenario, network, config, unexpected)
         super().__init__(
             config, n_agents, action_type, render_mode, network, sim_isolation, sim_timeout
         )
