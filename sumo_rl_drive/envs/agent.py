@@ -167,6 +167,15 @@ class EgoAgent:
         Raises:
             InvalidActionError: an action outside the action space; nothing is changed.
         """
+        self.drive(action, where)
+        return self.ego.sumo_move()
+
+    def drive(self, action: Any, where: str) -> None:
+        """:meth:`act` without the twin's move (for a car without a SUMO twin).
+
+        Raises:
+            InvalidActionError: an action outside the action space; nothing is changed.
+        """
         assert self.state is not None
         prev = self.controls
         controls = self.action_spec.apply(action, prev, where=where)
@@ -175,7 +184,6 @@ class EgoAgent:
         self._prev_controls, self.controls = prev, controls
         self.ego.drive(controls.throttle, controls.steer)
         self.ego.locate()
-        return self.ego.sumo_move()
 
     def observe(self, report: EgoReport, engine: EngineCommands) -> DrivingState:
         """The state after the step that ``report`` describes (one more step taken)."""

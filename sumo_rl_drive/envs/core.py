@@ -241,13 +241,15 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
                 "start the next one"
             )
         agent = self.agent
-        move = agent.act(action, self.config.name)  # 1. apply the action
         assert self.session is not None
         engine = self.session.engine
         try:
-            if self._solo:  # 2. simulate (no SUMO twin: nothing in SUMO to move or read)
+            # 1. apply the action, 2. simulate (no SUMO twin: nothing in SUMO to move or read)
+            if self._solo:
+                agent.drive(action, self.config.name)
                 report = self._virtual
             else:
+                move = agent.act(action, self.config.name)
                 report = engine.step_egos([move], self.config.neighbour_radius).egos[EGO]
             state = agent.observe(report, engine)  # 3. observe
         except RecoveryError as exc:

@@ -15,6 +15,7 @@ junction the view keeps what held when the ego entered (``entered_with_right_of_
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import lru_cache
@@ -102,6 +103,15 @@ class JunctionLogic:
         self.lanes = lanes  # junction -> its incoming and internal lanes
         self.response = response  # junction -> per link: bit mask of the links it yields to
         self.foes = foes  # junction -> per link: bit mask of the links it crosses or merges
+        self._lengths: dict[str, float] = {}  # lane -> SUMO's length of it, as asked [m]
+
+    def lane_length(self, api: Any, lane: str) -> float:
+        """SUMO's length of ``lane`` [m] (``lane.getLength``: asked once per lane, as a
+        network's lanes keep their lengths)."""
+        length = self._lengths.get(lane)
+        if length is None:
+            length = self._lengths[lane] = api.lane.getLength(lane)
+        return length
 
     @classmethod
     def read(cls, net_file: str | Path) -> JunctionLogic:
@@ -204,14 +214,19 @@ class JunctionWatch:
         else:
             self._inside_junction = ""
             self._entered_with = None
-            links = veh.getNextLinks(self.vid) if lane else ()
+            # the distance first: beyond JUNCTION_RANGE there is no view, whatever the links
+            distance = (
+                max(logic.lane_length(api, lane) - veh.getLanePosition(self.vid), 0.0)
+                if lane
+                else math.inf
+            )
+            links = veh.getNextLinks(self.vid) if distance <= JUNCTION_RANGE else ()
             if not links:
                 self._approach = None
                 return None
             link, state = str(links[0][4]), str(links[0][5])
-            distance = max(api.lane.getLength(lane) - veh.getLanePosition(self.vid), 0.0)
             junction = logic.junction(link)
-            if junction is None or distance > JUNCTION_RANGE:
+            if junction is None:
                 self._approach = None
                 return None
             inside = False
@@ -244,7 +259,7 @@ class JunctionWatch:
             elif lane.startswith(":"):
                 return None  # inside another junction
             else:
-                distance = api.lane.getLength(lane) - veh.getLanePosition(vid)
+                distance = logic.lane_length(api, lane) - veh.getLanePosition(vid)
                 if distance > FOE_RANGE:
                     return None
                 links = veh.getNextLinks(vid)

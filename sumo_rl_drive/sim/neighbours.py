@@ -127,10 +127,12 @@ def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbo
     p3, ang, ln, wd, sp, ty = _vars(api)
     ego = results.get(vid)
     ex, ey, ez = ego[p3] if ego else api.vehicle.getPosition3D(vid)
-    others = sorted(k for k in results if k != vid)
+    others = sorted(results)
+    if ego is not None:
+        others.remove(vid)
     rows = [results[k] for k in others]
     # one (N, 7) array: x, y, z, angle, length, width, speed
-    data = np.array([(*r[p3], r[ang], r[ln], r[wd], r[sp]) for r in rows], dtype=float)
+    data = np.array([r[p3] + (r[ang], r[ln], r[wd], r[sp]) for r in rows], dtype=float)
     horizontal = np.hypot(data[:, 0] - ex, data[:, 1] - ey)
     keep = same_level(data[:, 2] - ez, horizontal)
     kept: tuple[str, ...] = tuple(others)

@@ -14,7 +14,6 @@ from sumo_rl_drive.sim.neighbours import Neighbours
 from sumo_rl_drive.sim.obstacles import OBSTACLE_TYPE
 from sumo_rl_drive.vehicle.geometry import (
     Box2D,
-    centre_from_front_bumper,
     overlaps_any,
     yaw_from_sumo_angle,
 )
@@ -62,8 +61,13 @@ def neighbour_boxes(n: Neighbours) -> tuple[np.ndarray, np.ndarray]:
     if not len(n):
         return _NO_CENTRES, _NO_YAWS
     yaw = yaw_from_sumo_angle(n.angle)
-    cx, cy = centre_from_front_bumper(n.x, n.y, yaw, n.length)
-    return np.stack([cx, cy], axis=1), yaw
+    # geometry.centre_from_front_bumper's arithmetic, written into the columns of one (N, 2) array
+    h = 0.5 * n.length
+    centres = np.empty((len(n), 2))
+    cx, cy = centres[:, 0], centres[:, 1]
+    np.subtract(n.x, np.multiply(h, np.cos(yaw), out=cx), out=cx)
+    np.subtract(n.y, np.multiply(h, np.sin(yaw), out=cy), out=cy)
+    return centres, yaw
 
 
 def check_collision(
