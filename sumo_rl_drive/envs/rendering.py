@@ -9,6 +9,8 @@ from sumo_rl_drive.render import DEFAULT_VIEW, TopDownRenderer, VehicleKind, Veh
 from sumo_rl_drive.road.base import RoadMap
 
 FRAME_SIZE = (480, 480)  # [px] (height, width)
+_KIND_CODES = np.array([VehicleKind.VEHICLE, VehicleKind.OBSTACLE], dtype=np.float64)
+"""The renderer's kind code of a box, indexed by its obstacle flag."""
 
 
 def scene_vehicles(scene: Scene) -> Vehicles | None:
@@ -23,7 +25,7 @@ def scene_vehicles(scene: Scene) -> Vehicles | None:
     data[:, 3] = scene.lengths
     data[:, 4] = scene.widths
     data[:, 5] = scene.z  # neighbours are on the ego's level already
-    data[:, 6] = np.where(scene.obstacle, VehicleKind.OBSTACLE, VehicleKind.VEHICLE)
+    data[:, 6] = _KIND_CODES.take(scene.obstacle)  # (np.where with the enum costs ~10x)
     return Vehicles(data, has_z=False, has_kind=True)
 
 

@@ -232,13 +232,16 @@ class RoadMap(ABC):
                     ):
                         return True
         c, s = math.cos(yaw), math.sin(yaw)
-        corners = np.array(
-            [
-                (x + c * a - s * b, y + s * a + c * b)
-                for a, b in ((hl, -hw), (hl, hw), (-hl, hw), (-hl, -hw))
-            ]
-        )
-        return bool(self.on_road(corners, z).all())
+        corners = [
+            (x + c * a - s * b, y + s * a + c * b)
+            for a, b in ((hl, -hw), (hl, hw), (-hl, hw), (-hl, -hw))
+        ]
+        return self.all_on_road(corners, z)
+
+    def all_on_road(self, points: list[tuple[float, float]], z: float | None = None) -> bool:
+        """Whether every point (x, y) [m] lies on the drivable area: :meth:`on_road` of them
+        all (a map may stop at the first point off it)."""
+        return bool(self.on_road(np.array(points, dtype=np.float64), z).all())
 
     def lane(self, lane_id: str) -> Lane:
         try:

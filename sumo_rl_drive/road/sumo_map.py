@@ -493,28 +493,35 @@ class SumoRoadMap(RoadMap):
     def on_road(self, xy: FloatArray, z: float | None = None) -> NDArray[np.bool_]:
         pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         out = np.zeros(len(pts), dtype=bool)
-        kernel = _WITHIN if _WITHIN is not None else _within_kernel()
         for i, (x, y) in enumerate(pts.tolist()):
-            cell = self._cell(x, y)
-            b = self._block(cell)
-            if b is not None and kernel:
+            out[i] = self._point_on_road(x, y, z)
+        return out
+
+    def all_on_road(self, points: list[tuple[float, float]], z: float | None = None) -> bool:
+        """See :meth:`RoadMap.all_on_road`; stops at the first point off the road."""
+        return all(self._point_on_road(float(x), float(y), z) for x, y in points)
+
+    def _point_on_road(self, x: float, y: float, z: float | None) -> bool:
+        """Whether the point (x, y) [m] lies on the drivable area of the level at ``z``."""
+        cell = self._cell(x, y)
+        b = self._block(cell)
+        if b is not None:
+            kernel = _WITHIN if _WITHIN is not None else _within_kernel()
+            if kernel:
                 use_z = z is not None and not (b.flat and abs(z) < LEVEL_TOLERANCE - 0.5)
                 zz = 0.0 if z is None else z
                 args = (b.p0x, b.p0y, b.p0z, b.dz, b.ux, b.uy, b.length, b.reach)
                 if kernel(*args, x, y, zz, use_z):
-                    out[i] = True
-                    continue
-            elif b is not None:
+                    return True
+            else:
                 t, _, dist = self._project(b.seg, x, y)
                 inside = dist <= b.reach
                 level = self._level_ok(b.seg, t, z, cell)
                 if level is not None:
                     inside &= level
                 if inside.any():
-                    out[i] = True
-                    continue
-            out[i] = self._in_junction(x, y)
-        return out
+                    return True
+        return self._in_junction(x, y)
 
     def _in_junction(self, x: float, y: float) -> bool:
         import cv2
