@@ -109,9 +109,12 @@ class VectorObservation:
         return spaces.Box(self.low, self.high, dtype=np.float32)
 
     def observe(self, state: DrivingState) -> np.ndarray:
-        return np.array(
-            [min(max(read(state), lo), hi) for read, lo, hi in self._clamped], dtype=np.float32
-        )
+        # min(max(v, lo), hi) written as comparisons (the same value, NaN kept, for less)
+        values = []
+        for read, lo, hi in self._clamped:
+            v = read(state)
+            values.append(lo if v < lo else (hi if v > hi else v))
+        return np.array(values, dtype=np.float32)
 
 
 class ImageSource(Protocol):
