@@ -3,9 +3,16 @@
 SB3's ``SubprocVecEnv`` sends one message per env per step and pickles every observation; at
 50-100 µs per step that costs more than the step. :class:`BatchedVecEnv` instead gives each
 worker process a block of envs, steps the whole block per message and has the workers write
-observations into shared memory. A task without other road users (``TaskConfig.solo``) calls
-no SUMO in ``step``, so several of its envs in one process cost no IPC at all; a task with a
-SUMO twin runs one env per worker (its SUMO in that worker's process).
+observations into shared memory; this process steps a block of its own while the workers
+step theirs, so on two cores one worker and this process share the envs. A task without
+other road users (``TaskConfig.solo``) calls no SUMO in ``step``, so several of its envs in
+one process cost no IPC at all; a task with a SUMO twin runs one env per process (its SUMO
+in that process).
+
+Waiting for an answer (and a worker waiting for its next command) polls for a short spin
+budget before it blocks (:mod:`sumo_rl_drive.sim.waiting`), when the stepping processes fit
+the usable cores: on the virtual machines measured here a blocked process costs 50-100 µs to
+wake, as much as a step.
 
 The workers are their own interpreters (``python -m sumo_rl_drive.vec_worker FD``), not
 multiprocessing children, so a plain script without a main guard, a notebook or a one-liner can
@@ -33,6 +40,8 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepR
 from stable_baselines3.common.vec_env.util import obs_space_info
 
 from sumo_rl_drive.errors import ConfigError, SumoRlDriveError
+from sumo_rl_drive.sim.waiting import DEFAULT_SPIN, Waiter, usable_cores
+from sumo_rl_drive.vec_worker import STEP, Block
 
 
 class VecWorkerError(SumoRlDriveError, RuntimeError):
@@ -69,6 +78,8 @@ def make_vec_env(
     n_envs: int,
     n_workers: int | None = None,
     monitor: bool = True,
+    local_block: bool = True,
+    spin: float | None = None,
     **env_kwargs: Any,
 ) -> VecEnv:
     """``n_envs`` envs of ``task`` as one SB3 ``VecEnv``.
@@ -76,29 +87,41 @@ def make_vec_env(
     Args:
         task: a task id (``"LaneKeeping-v0"``) or a full gymnasium id.
         n_envs: envs in all.
-        n_workers: worker processes; 0 keeps every env in this process (a ``DummyVecEnv``: the
-            cheapest for a task without other road users on one core). Default: one per core,
-            at most one per env; a task with a SUMO twin gets one worker per env (libsumo runs
-            one simulation per process).
+        n_workers: worker processes besides this one; 0 keeps every env in this process (a
+            ``DummyVecEnv``). Default: for a task without other road users one per usable
+            core but one (this process steps a block too), at least one; for a task with a
+            SUMO twin one per env but the one in this process (libsumo runs one simulation
+            per process).
         monitor: wrap each env in SB3's ``Monitor`` (episode returns in ``info["episode"]``).
+        local_block: this process steps a block of the envs too (while the workers step
+            theirs); False puts every env in a worker.
+        spin: how long a wait polls before it blocks [s]; default 300 µs when the stepping
+            processes fit the usable cores, else 0.
         env_kwargs: passed to ``gym.make`` (``action_type=``, ``sim_isolation=``, ...).
     """
     if n_envs < 1:
         raise ConfigError(f"n_envs must be >= 1, got {n_envs}")
     if n_workers is not None and n_workers < 0:
         raise ConfigError(f"n_workers must be >= 0, got {n_workers}")
+    if spin is not None and not spin >= 0.0:
+        raise ConfigError(f"spin must be >= 0 [s], got {spin}")
     if n_workers == 0 or n_envs == 1:
         fns = [lambda: make_one(task, env_kwargs, monitor) for _ in range(n_envs)]
         return DummyVecEnv(fns)
-    if n_workers is None:
-        n_workers = n_envs if not _is_solo(task, env_kwargs) else os.cpu_count() or 1
-    n_workers = min(n_workers, n_envs)
-    return BatchedVecEnv(task, n_envs, n_workers, env_kwargs, monitor)
+    solo = _is_solo(task, env_kwargs)
+    if n_workers is None:  # a twin task: one env per process
+        here = int(local_block)
+        n_workers = max(usable_cores() - here, 1) if solo else n_envs - here
+    n_workers = min(n_workers, n_envs - int(local_block))
+    if n_workers == 0:
+        fns = [lambda: make_one(task, env_kwargs, monitor) for _ in range(n_envs)]
+        return DummyVecEnv(fns)
+    return BatchedVecEnv(task, n_envs, n_workers, env_kwargs, monitor, local_block, spin)
 
 
-def _blocks(n_envs: int, n_workers: int) -> list[list[int]]:
-    """Env indices per worker: contiguous blocks, sizes differing by at most one."""
-    sizes = [n_envs // n_workers + (w < n_envs % n_workers) for w in range(n_workers)]
+def _blocks(n_envs: int, n_blocks: int) -> list[list[int]]:
+    """Env indices per block: contiguous blocks, sizes differing by at most one."""
+    sizes = [n_envs // n_blocks + (w < n_envs % n_blocks) for w in range(n_blocks)]
     out, start = [], 0
     for size in sizes:
         out.append(list(range(start, start + size)))
@@ -112,6 +135,7 @@ class _Worker:
     def __init__(self, spec: dict[str, Any]) -> None:
         ours, theirs = socket.socketpair()
         self.conn = Connection(ours.detach())
+        self.waiter = Waiter(self.conn, spec["spin"])
         fd = theirs.detach()
         env = dict(os.environ)
         root = str(Path(__file__).resolve().parents[1])  # this very package in the worker
@@ -128,10 +152,15 @@ class _Worker:
         self.conn.send(spec)
 
     def send(self, name: str, *args: Any) -> None:
-        self.conn.send((name, args))
+        self.conn.send_bytes(pickle.dumps((name, args), pickle.HIGHEST_PROTOCOL))
+
+    def send_step(self) -> None:
+        """Step the block on the actions in shared memory."""
+        self.conn.send_bytes(STEP)
 
     def receive(self) -> Any:
         try:
+            self.waiter.wait()
             status, payload = pickle.loads(self.conn.recv_bytes())
         except (EOFError, OSError) as exc:
             raise VecWorkerError(f"vector env worker {self.process.pid} died") from exc
@@ -154,8 +183,20 @@ class _Worker:
 
 
 class BatchedVecEnv(VecEnv):
-    """Envs in worker processes, a block per worker, stepped per message, observations in
-    shared memory (see the module docstring; made by :func:`make_vec_env`)."""
+    """Envs in blocks, one block per worker process and (``local_block``) one in this
+    process, stepped per message, observations in shared memory (see the module docstring;
+    made by :func:`make_vec_env`).
+
+    Args:
+        task: a task id or a full gymnasium id.
+        n_envs: envs in all.
+        n_workers: worker processes (at least 1).
+        env_kwargs: passed to ``gym.make``.
+        monitor: wrap each env in SB3's ``Monitor``.
+        local_block: this process steps the first block.
+        spin: how long a wait polls before it blocks [s]; None: 300 µs when the stepping
+            processes fit the usable cores, else 0.
+    """
 
     def __init__(
         self,
@@ -164,28 +205,54 @@ class BatchedVecEnv(VecEnv):
         n_workers: int,
         env_kwargs: dict[str, Any],
         monitor: bool = True,
+        local_block: bool = True,
+        spin: float | None = None,
     ) -> None:
+        if n_workers < 1 or n_workers + int(local_block) > n_envs:
+            raise ConfigError(
+                f"{n_envs} envs cannot fill {n_workers} workers"
+                + (" and a block in this process" if local_block else "")
+            )
         probe = gym.make(env_id(task), **env_kwargs)
         observation_space, action_space = probe.observation_space, probe.action_space
         render_mode = probe.render_mode
         probe.close()
+        processes = n_workers + int(local_block)
+        if spin is None:
+            spin = DEFAULT_SPIN if processes <= usable_cores() else 0.0
+        self.spin = spin
         self.keys, shapes, dtypes = obs_space_info(observation_space)
-        self._memory: dict[Any, shared_memory.SharedMemory] = {}
-        self._buffers: dict[Any, np.ndarray] = {}
-        layout = {}
-        for key in self.keys:
-            shape, dtype = (n_envs, *shapes[key]), np.dtype(dtypes[key])
-            size = max(int(np.prod(shape)) * dtype.itemsize, 1)
-            mem = shared_memory.SharedMemory(create=True, size=size)
-            self._memory[key] = mem
-            self._buffers[key] = np.ndarray(shape, dtype=dtype, buffer=mem.buf)
-            layout[key] = (mem.name, shape, dtype.str)
-        self.blocks = _blocks(n_envs, n_workers)
+        self._memory: list[shared_memory.SharedMemory] = []
+        self.local: Block | None = None
         self.workers: list[_Worker] = []
+        self._buffers, layout = self._shared(
+            {key: ((n_envs, *shapes[key]), np.dtype(dtypes[key])) for key in self.keys}
+        )
+        action_dtype = np.dtype(action_space.dtype or np.float32)
+        self._control, control_layout = self._shared(
+            {
+                "actions": ((n_envs, *(action_space.shape or ())), action_dtype),
+                "rewards": ((n_envs,), np.dtype(np.float32)),
+                "dones": ((n_envs,), np.dtype(bool)),
+            }
+        )
+        blocks = _blocks(n_envs, processes)
+        self.local_indices: list[int] = blocks.pop(0) if local_block else []
+        self.blocks = blocks
+        """env indices per worker"""
+        spec = {
+            "task": task,
+            "kwargs": env_kwargs,
+            "monitor": monitor,
+            "spin": spin,
+            "layout": layout,
+            "control": control_layout,
+        }
         try:
             for block in self.blocks:
-                spec = {"task": task, "kwargs": env_kwargs, "monitor": monitor}
-                self.workers.append(_Worker({**spec, "indices": block, "layout": layout}))
+                self.workers.append(_Worker({**spec, "indices": block}))
+            if self.local_indices:  # made while the workers start
+                self.local = Block({**spec, "indices": self.local_indices}, self._buffers)
             for w in self.workers:
                 w.receive()  # ready
         except BaseException:
@@ -200,6 +267,13 @@ class BatchedVecEnv(VecEnv):
     def reset(self) -> VecEnvObs:
         for w, block in zip(self.workers, self.blocks, strict=True):
             w.send("reset", [self._seeds[i] for i in block], [self._options[i] for i in block])
+        if self.local is not None:
+            mine = self.local_indices
+            infos = self.local.reset(
+                [self._seeds[i] for i in mine], [self._options[i] for i in mine]
+            )
+            for i, info in zip(mine, infos, strict=True):
+                self.reset_infos[i] = info
         for w, block in zip(self.workers, self.blocks, strict=True):
             for i, info in zip(block, w.receive(), strict=True):
                 self.reset_infos[i] = info
@@ -208,33 +282,52 @@ class BatchedVecEnv(VecEnv):
         return self._observations()
 
     def step_async(self, actions: np.ndarray) -> None:
-        self._actions = np.asarray(actions)
-        for w, block in zip(self.workers, self.blocks, strict=True):
-            w.send("step", self._actions[block[0] : block[-1] + 1])
+        self._actions = actions = np.asarray(actions)
+        shared = self._control["actions"]
+        if actions.dtype == shared.dtype and actions.shape == shared.shape:
+            shared[:] = actions  # the workers read their rows there
+            for w in self.workers:
+                w.send_step()
+        else:  # exactly these actions, pickled (a learner's own dtype, say)
+            for w, block in zip(self.workers, self.blocks, strict=True):
+                w.send("step", actions[block[0] : block[-1] + 1])
 
     def step_wait(self) -> VecEnvStepReturn:
-        rewards = np.zeros(self.num_envs, dtype=np.float32)
-        dones = np.zeros(self.num_envs, dtype=bool)
+        assert self._actions is not None, "step_wait() without step_async()"
+        rewards = self._control["rewards"]
+        dones = self._control["dones"]
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        answers = []
+        if self.local is not None:
+            mine = self.local_indices
+            rows = slice(mine[0], mine[-1] + 1)
+            r, d, i, resets = self.local.step(self._actions[rows])
+            rewards[rows] = r
+            dones[rows] = d
+            answers.append((mine, (i, resets)))
         for w, block in zip(self.workers, self.blocks, strict=True):
-            r, d, i, resets = w.receive()
-            rewards[block[0] : block[-1] + 1] = r
-            dones[block[0] : block[-1] + 1] = d
+            answers.append((block, w.receive()))
+        for block, (i, resets) in answers:
             for k, j in enumerate(block):
                 infos[j] = i[k]
                 if resets[k] is not None:
                     self.reset_infos[j] = resets[k]
-        return self._observations(), rewards, dones, infos
+        self._actions = None
+        return self._observations(), rewards.copy(), dones.copy(), infos
 
     def close(self) -> None:
         if getattr(self, "closed", False):
             return
         for w in getattr(self, "workers", []):
             w.close()
-        for mem in self._memory.values():
+        local = getattr(self, "local", None)
+        if local is not None:
+            local.close()
+            self.local = None
+        for mem in getattr(self, "_memory", []):
             mem.close()
             mem.unlink()
-        self._memory = {}
+        self._memory = []
         self.closed = True
 
     def __del__(self) -> None:  # pragma: no cover - best effort when close() was forgotten
@@ -258,6 +351,19 @@ class BatchedVecEnv(VecEnv):
         return self._call("is_wrapped", indices, wrapper_class)
 
     # ------------------------------------------------------------------ internals
+    def _shared(
+        self, arrays: dict[Any, tuple[tuple[int, ...], np.dtype]]
+    ) -> tuple[dict[Any, np.ndarray], dict[Any, tuple[str, tuple[int, ...], str]]]:
+        """Shared-memory arrays of these shapes and dtypes, and their layout for a worker."""
+        buffers, layout = {}, {}
+        for key, (shape, dtype) in arrays.items():
+            size = max(int(np.prod(shape)) * dtype.itemsize, 1)
+            mem = shared_memory.SharedMemory(create=True, size=size)
+            self._memory.append(mem)
+            buffers[key] = np.ndarray(shape, dtype=dtype, buffer=mem.buf)
+            layout[key] = (mem.name, shape, dtype.str)
+        return buffers, layout
+
     def _observations(self) -> VecEnvObs:
         if self.keys == [None]:
             return np.copy(self._buffers[None])
@@ -265,13 +371,17 @@ class BatchedVecEnv(VecEnv):
 
     def _call(self, name: str, indices: Any, *args: Any) -> list[Any]:
         wanted = list(self._get_indices(indices))
+        answers: dict[int, Any] = {}
+        if self.local is not None:
+            mine = [i for i in wanted if i in self.local_indices]
+            if mine:
+                answers.update(zip(mine, getattr(self.local, name)(mine, *args), strict=True))
         asked = []
         for w, block in zip(self.workers, self.blocks, strict=True):
             mine = [i for i in wanted if i in block]
             if mine:
                 w.send(name, mine, *args)
                 asked.append((w, mine))
-        answers: dict[int, Any] = {}
         for w, mine in asked:
             answers.update(zip(mine, w.receive(), strict=True))
         return [answers[i] for i in wanted]
@@ -285,5 +395,6 @@ class BatchedVecEnv(VecEnv):
 
 
 def block_sizes(vec: BatchedVecEnv) -> Sequence[int]:
-    """Envs per worker of ``vec``."""
-    return [len(b) for b in vec.blocks]
+    """Envs per block of ``vec``: this process's first (when it steps one), then per worker."""
+    local = [len(vec.local_indices)] if vec.local_indices else []
+    return local + [len(b) for b in vec.blocks]

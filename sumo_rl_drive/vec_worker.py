@@ -5,7 +5,12 @@ It reads its spec (task, ``gym.make`` arguments, its env indices, the shared-mem
 the observations) from the socket FD, makes its envs and answers commands for the whole block:
 ``step`` (with SB3's auto-reset: the final observation in ``info["terminal_observation"]``),
 ``reset``, ``get_attr``, ``set_attr``, ``env_method``, ``is_wrapped`` and ``close``.
-Observations go to shared memory, everything else back over the socket.
+Observations go to shared memory, everything else back over the socket. The process that made
+the vector env steps a block of its own with the same :class:`Block`.
+
+Between two commands the worker polls its socket for a short spin budget before it blocks
+(:class:`~sumo_rl_drive.sim.waiting.Waiter`; ``spin`` in the spec, 0 when the processes do
+not fit the cores).
 """
 
 from __future__ import annotations
@@ -20,22 +25,28 @@ from typing import Any
 import numpy as np
 
 
-class _Block:
-    def __init__(self, spec: dict[str, Any]) -> None:
+class Block:
+    """A block of envs stepped together, their observations written into ``buffers``.
+
+    Args:
+        spec: ``task``, ``kwargs`` (for ``gym.make``), ``monitor`` and ``indices`` (the envs'
+            indices in the vector env, contiguous).
+        buffers: per observation key (None for a plain array) the vector env's whole
+            observation array; this block writes its rows.
+    """
+
+    def __init__(self, spec: dict[str, Any], buffers: dict[Any, np.ndarray]) -> None:
         from sumo_rl_drive.vec_env import make_one
 
         self.indices: list[int] = spec["indices"]
-        self.envs = [make_one(spec["task"], spec["kwargs"], spec["monitor"]) for _ in self.indices]
-        self.memory = []
-        self.buffers: dict[Any, np.ndarray] = {}
-        for key, (name, shape, dtype) in spec["layout"].items():
-            mem = shared_memory.SharedMemory(name=name)
-            # the creating process owns it: this one's resource tracker must not unlink it at
-            # exit (Python < 3.13 registers every attached block)
-            resource_tracker.unregister(mem._name, "shared_memory")  # type: ignore[attr-defined]
-            self.memory.append(mem)
-            full = np.ndarray(shape, dtype=np.dtype(dtype), buffer=mem.buf)
-            self.buffers[key] = full[self.indices[0] : self.indices[-1] + 1]
+        self.buffers = {k: b[self.indices[0] : self.indices[-1] + 1] for k, b in buffers.items()}
+        self.envs: list[Any] = []
+        try:
+            for _ in self.indices:
+                self.envs.append(make_one(spec["task"], spec["kwargs"], spec["monitor"]))
+        except BaseException:
+            self.close()
+            raise
 
     def _save(self, k: int, obs: Any) -> None:
         for key, buf in self.buffers.items():
@@ -94,33 +105,94 @@ class _Block:
     def close(self) -> None:
         for env in self.envs:
             env.close()
+        self.envs = []
         self.buffers = {}
-        for mem in self.memory:
-            mem.close()
+
+
+def _attach(layout: dict[Any, tuple[str, tuple[int, ...], str]]) -> tuple[list[Any], dict]:
+    """The vector env's shared observation arrays, attached in this process."""
+    memory, buffers = [], {}
+    for key, (name, shape, dtype) in layout.items():
+        mem = shared_memory.SharedMemory(name=name)
+        # the creating process owns it: this one's resource tracker must not unlink it at
+        # exit (Python < 3.13 registers every attached block)
+        resource_tracker.unregister(mem._name, "shared_memory")  # type: ignore[attr-defined]
+        memory.append(mem)
+        buffers[key] = np.ndarray(shape, dtype=np.dtype(dtype), buffer=mem.buf)
+    return memory, buffers
+
+
+STEP = b"s"
+"""the step command: the actions are in shared memory (a pickle never is this one byte)"""
+
+
+class _Control:
+    """The vector env's shared actions, rewards and dones, this block's rows."""
+
+    def __init__(self, buffers: dict[Any, np.ndarray], indices: list[int]) -> None:
+        rows = slice(indices[0], indices[-1] + 1)
+        self.actions = buffers["actions"][rows]
+        self.rewards = buffers["rewards"][rows]
+        self.dones = buffers["dones"][rows]
+
+    def step(self, block: Block, actions: np.ndarray) -> tuple[Any, Any]:
+        """Step ``block``; rewards and dones to shared memory, infos and reset infos back."""
+        rewards, dones, infos, resets = block.step(actions)
+        self.rewards[:] = rewards
+        self.dones[:] = dones
+        return infos, resets
 
 
 def serve(conn: Connection) -> None:
     """Make the block of envs the spec on ``conn`` asks for and answer until ``close``."""
+    from sumo_rl_drive.sim.waiting import Waiter
+
+    memory: list[Any] = []
     try:
-        block = _Block(conn.recv())
+        spec = pickle.loads(conn.recv_bytes())
+        memory, buffers = _attach(spec["layout"])
+        more, control_buffers = _attach(spec["control"])
+        memory += more
+        control = _Control(control_buffers, spec["indices"])
+        block = Block(spec, buffers)
     except BaseException:
         conn.send_bytes(pickle.dumps(("error", traceback.format_exc())))
         return
     conn.send_bytes(pickle.dumps(("ok", None)))
+    waiter = Waiter(conn, spec.get("spin", 0.0))
+    dumps, highest = pickle.dumps, pickle.HIGHEST_PROTOCOL
     while True:
         try:
-            name, args = conn.recv()
-        except (EOFError, KeyboardInterrupt):
+            waiter.wait()
+            raw = conn.recv_bytes()
+        except (EOFError, OSError, KeyboardInterrupt):
             break
+        if raw == STEP:  # the hot path: no pickled command, no pickled actions
+            try:
+                answer: tuple[str, Any] = ("ok", control.step(block, control.actions.copy()))
+            except Exception:
+                answer = ("error", traceback.format_exc())
+            conn.send_bytes(dumps(answer, highest))
+            continue
+        name, args = pickle.loads(raw)
+        if name == "step":  # actions of another dtype or shape than the shared array's
+            try:
+                answer = ("ok", control.step(block, *args))
+            except Exception:
+                answer = ("error", traceback.format_exc())
+            conn.send_bytes(dumps(answer, highest))
+            continue
         if name == "close":
             block.close()
+            for mem in memory:
+                mem.close()
             conn.send_bytes(pickle.dumps(("ok", None)))
             break
         try:
             answer = ("ok", getattr(block, name)(*args))
         except Exception:
             answer = ("error", traceback.format_exc())
-        conn.send_bytes(pickle.dumps(answer))
+        conn.send_bytes(dumps(answer, highest))
     conn.close()
 
 

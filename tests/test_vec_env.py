@@ -1,5 +1,6 @@
-"""make_vec_env: envs in worker processes, stepped a block per message, observations in shared
-memory; the same results as the same envs stepped one by one in a DummyVecEnv."""
+"""make_vec_env: envs in worker processes and this one, stepped a block per message,
+observations, actions, rewards and dones in shared memory; the same results as the same envs
+stepped one by one in a DummyVecEnv."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 from sumo_rl_drive.errors import ConfigError
-from sumo_rl_drive.vec_env import BatchedVecEnv, make_one, make_vec_env
+from sumo_rl_drive.vec_env import BatchedVecEnv, block_sizes, make_one, make_vec_env
 
 
 def _bytes(obs: Any) -> bytes:
@@ -23,18 +24,24 @@ def _bytes(obs: Any) -> bytes:
     return np.asarray(obs).tobytes()
 
 
-def _rollout(vec: Any, steps: int) -> list[bytes]:
-    """Seeded random actions; what every step returns, as bytes (infos' episode records and
-    final observations included)."""
+def _actions(space: Any, n: int, rng: np.random.Generator, dtype: Any = None) -> np.ndarray:
+    if hasattr(space, "n"):  # Discrete
+        return rng.integers(0, space.n, size=n).astype(dtype or np.int64)
+    return np.stack([rng.uniform(space.low, space.high) for _ in range(n)]).astype(
+        dtype or space.dtype
+    )
+
+
+def _rollout(vec: Any, steps: int, dtype: Any = None) -> list[bytes]:
+    """Seeded random actions (of ``dtype``, default the space's); what every step returns, as
+    bytes (infos' episode records and final observations included)."""
     vec.seed(5)
     obs = vec.reset()
     rng = np.random.default_rng(0)
     space = vec.action_space
     out = []
     for _ in range(steps):
-        actions = np.stack(
-            [rng.uniform(space.low, space.high).astype(space.dtype) for _ in range(vec.num_envs)]
-        )
+        actions = _actions(space, vec.num_envs, rng, dtype)
         obs, rewards, dones, infos = vec.step(actions)
         ends = [
             _bytes(info["terminal_observation"]) + repr(info["episode"]["r"]).encode()
@@ -47,28 +54,43 @@ def _rollout(vec: Any, steps: int) -> list[bytes]:
 
 
 @pytest.mark.parametrize(
-    ("task", "n_envs", "n_workers", "steps"),
+    ("task", "n_envs", "n_workers", "local", "kwargs", "dtype", "sizes", "steps"),
     [
-        ("LaneKeeping-v0", 4, 2, 200),  # no other road users: two envs per worker
-        ("LaneKeepingPixels-v0", 3, 2, 100),  # pixels, blocks of two and one
-        ("AdaptiveCruiseControl-v0", 2, None, 150),  # a SUMO twin: one env per worker
+        # no other road users: two envs here, one in each of two workers
+        ("LaneKeeping-v0", 4, 2, True, {}, None, [2, 1, 1], 200),
+        # pixels, every env in a worker, blocks of two and one
+        ("LaneKeepingPixels-v0", 3, 2, False, {}, None, [2, 1], 100),
+        # a SUMO twin: one env per process, the first here
+        ("AdaptiveCruiseControl-v0", 3, None, True, {}, None, [1, 1, 1], 150),
+        # discrete actions (ints in the shared array)
+        ("CruiseControl-v0", 4, 1, True, {"action_type": "discrete"}, None, [2, 2], 150),
+        # float64 actions for a float32 space: sent pickled, exactly as given
+        ("LaneKeeping-v0", 2, 1, True, {}, np.float64, [1, 1], 150),
     ],
 )
 def test_same_results_as_the_envs_one_by_one(
-    task: str, n_envs: int, n_workers: int | None, steps: int
+    task: str,
+    n_envs: int,
+    n_workers: int | None,
+    local: bool,
+    kwargs: dict[str, Any],
+    dtype: Any,
+    sizes: list[int],
+    steps: int,
 ) -> None:
-    vec = make_vec_env(task, n_envs, n_workers=n_workers)
+    vec = make_vec_env(task, n_envs, n_workers=n_workers, local_block=local, **kwargs)
     try:
         assert isinstance(vec, BatchedVecEnv)
-        assert sum(len(b) for b in vec.blocks) == n_envs
-        batched = _rollout(vec, steps)
+        assert list(block_sizes(vec)) == sizes
+        batched = _rollout(vec, steps, dtype)
         assert vec.env_is_wrapped(Monitor) == [True] * n_envs
         assert vec.get_attr("spec")[0].id == f"sumo_rl_drive/{task}"
+        assert vec.env_method("get_wrapper_attr", "TASK", indices=[0, n_envs - 1]) == [task] * 2
     finally:
         vec.close()
-    one_by_one = DummyVecEnv([lambda: make_one(task, {}, True) for _ in range(n_envs)])
+    one_by_one = DummyVecEnv([lambda: make_one(task, kwargs, True) for _ in range(n_envs)])
     try:
-        assert _rollout(one_by_one, steps) == batched
+        assert _rollout(one_by_one, steps, dtype) == batched
     finally:
         one_by_one.close()
 
@@ -81,6 +103,8 @@ def test_no_workers_keeps_the_envs_here_and_bad_counts_are_refused() -> None:
         make_vec_env("LaneKeeping-v0", 0)
     with pytest.raises(ConfigError, match="n_workers must be >= 0"):
         make_vec_env("LaneKeeping-v0", 2, n_workers=-1)
+    with pytest.raises(ConfigError, match="spin must be >= 0"):
+        make_vec_env("LaneKeeping-v0", 2, spin=float("nan"))
 
 
 def test_a_plain_script_without_main_guard_trains_on_several_envs(tmp_path: Path) -> None:

@@ -57,6 +57,23 @@ class Neighbours:
     def __len__(self) -> int:
         return len(self.ids)
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # the seven float64 columns as one block of bytes: a worker's answer pickles several
+        # times faster than seven numpy arrays
+        columns = np.concatenate(
+            [self.x, self.y, self.z, self.angle, self.length, self.width, self.speed]
+        )
+        data = columns.astype(np.float64, copy=False).tobytes()
+        return (_unpickle_neighbours, (self.ids, data, self.types, self.other_level))
+
+
+def _unpickle_neighbours(
+    ids: tuple[str, ...], data: bytes, types: tuple[str, ...], other_level: tuple[str, ...]
+) -> Neighbours:
+    columns = np.frombuffer(data, dtype=np.float64).reshape(7, len(ids)).copy()
+    x, y, z, angle, length, width, speed = columns
+    return Neighbours(ids, x, y, z, angle, length, width, speed, types, other_level)
+
 
 def same_level(dz: NDArray[np.float64], horizontal: NDArray[np.float64]) -> NDArray[np.bool_]:
     """Whether height differences ``dz`` [m] at ``horizontal`` distances [m] are one level."""

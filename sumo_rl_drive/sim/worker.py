@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any
 
 from sumo_rl_drive.sim.errors import SumoCommandError, WorkerError, WorkerLostError
 from sumo_rl_drive.sim.protocol import COMMANDS
+from sumo_rl_drive.sim.waiting import DEFAULT_SPIN, Waiter, usable_cores
 
 if TYPE_CHECKING:
     from sumo_rl_drive.sim.config import SessionConfig, TrafficConfig
@@ -47,24 +48,33 @@ FATAL_ERRORS = frozenset({"FatalTraCIError"})
 one, and the caller sees the worker as lost."""
 
 
-def serve(conn: Connection) -> None:
-    """Answer commands on ``conn`` with a SumoEngine of this process until told to close."""
+def _dumps(message: Any) -> bytes:
+    """A message as bytes: plain pickle at its highest protocol (``Connection.send`` pickles
+    through multiprocessing's ForkingPickler, several times slower for small messages)."""
+    return pickle.dumps(message, pickle.HIGHEST_PROTOCOL)
+
+
+def serve(conn: Connection, spin: float = 0.0) -> None:
+    """Answer commands on ``conn`` with a SumoEngine of this process until told to close,
+    polling for up to ``spin`` [s] for each next command before blocking."""
     from sumo_rl_drive.sim.engine import SumoEngine
 
     engine = SumoEngine()
+    waiter = Waiter(conn, spin)
     while True:
         try:
-            name, args = conn.recv()
+            waiter.wait()
+            name, args = pickle.loads(conn.recv_bytes())
         except (EOFError, KeyboardInterrupt):
             break
         if name == _CLOSE:
             engine.close()
-            conn.send(("ok", None))
+            conn.send_bytes(_dumps(("ok", None)))
             break
         try:
             if name not in COMMANDS:
                 raise WorkerError(f"the simulation worker has no command {name!r}")
-            conn.send(("ok", getattr(engine, name)(*args)))
+            conn.send_bytes(_dumps(("ok", getattr(engine, name)(*args))))
         except BaseException as caught:
             tb = traceback.format_exc()
             exc: BaseException = caught
@@ -72,20 +82,33 @@ def serve(conn: Connection) -> None:
                 exc = SumoCommandError(name, str(caught))
             status = "fatal" if type(exc).__name__ in FATAL_ERRORS else "err"
             try:
-                conn.send((status, (exc, tb)))
+                conn.send_bytes(_dumps((status, (exc, tb))))
             except Exception:
-                conn.send((status, (WorkerError(f"{type(exc).__name__}: {exc}"), tb)))
+                conn.send_bytes(_dumps((status, (WorkerError(f"{type(exc).__name__}: {exc}"), tb))))
             if status == "fatal":
                 break
     conn.close()
 
 
 class EngineWorker:
-    """A worker process holding a SumoEngine, and the socket to it."""
+    """A worker process holding a SumoEngine, and the socket to it.
 
-    def __init__(self) -> None:
+    Args:
+        spin: how long each side polls for the other's next message before it blocks [s]
+            (:mod:`sumo_rl_drive.sim.waiting`); default 300 µs while this process and its
+            live workers fit the usable cores, else 0.
+    """
+
+    live = 0
+    """workers of this process not closed yet"""
+
+    def __init__(self, spin: float | None = None) -> None:
+        if spin is None:
+            spin = DEFAULT_SPIN if EngineWorker.live + 2 <= usable_cores() else 0.0
+        self.spin = spin
         ours, theirs = socket.socketpair()
         self._conn = Connection(ours.detach())
+        self._waiter = Waiter(self._conn, spin)
         fd = theirs.detach()
         env = dict(os.environ)
         # the worker imports this very package, wherever it was imported from here
@@ -95,7 +118,7 @@ class EngineWorker:
         )
         try:
             self._process = subprocess.Popen(
-                [sys.executable, "-m", "sumo_rl_drive.sim.worker_main", str(fd)],
+                [sys.executable, "-m", "sumo_rl_drive.sim.worker_main", str(fd), repr(spin)],
                 pass_fds=(fd,),
                 stdin=subprocess.DEVNULL,
                 env=env,
@@ -103,7 +126,13 @@ class EngineWorker:
         finally:
             os.close(fd)
         self.closed = False
+        EngineWorker.live += 1
         self.last_digest = b""
+
+    def _mark_closed(self) -> None:
+        if not self.closed:
+            self.closed = True
+            EngineWorker.live -= 1
 
     @property
     def pid(self) -> int:
@@ -131,15 +160,15 @@ class EngineWorker:
         if self.closed:
             raise WorkerLostError("the simulation worker is closed")
         try:
-            self._conn.send((name, args))
-            if not self._conn.poll(timeout):
+            self._conn.send_bytes(_dumps((name, args)))
+            if not self._waiter.wait(timeout):
                 self.kill()
                 raise WorkerLostError(
                     f"the simulation worker did not answer {name!r} within {timeout:g} s"
                 )
             raw = self._conn.recv_bytes()
         except (EOFError, OSError) as exc:
-            self.closed = True
+            self._mark_closed()
             raise WorkerLostError(
                 f"the simulation worker died during {name!r} ({self._death()})"
             ) from exc
@@ -179,14 +208,14 @@ class EngineWorker:
                 self._conn.recv()
         except (EOFError, OSError):
             pass
-        self.closed = True
+        self._mark_closed()
         if self._exit_code(10.0) is None:
             self.kill()
         self._conn.close()
 
     def kill(self) -> None:
         """SIGKILL the worker (also when it is stopped), wait for it, close the socket."""
-        self.closed = True
+        self._mark_closed()
         if self.alive():
             self._process.kill()
             self._exit_code(5.0)

@@ -1,0 +1,74 @@
+"""Waiting for a message from another process without paying the sleep.
+
+On the virtual machines this project is measured on, a process that blocks in ``recv`` lets
+its virtual CPU halt, and waking it again costs 50-100 µs: more than a whole step of a task
+without other road users (~50 µs). A waiter that expects its message soon therefore first
+polls the socket without blocking (each poll a cheap system call, no sleep) for up to a
+short spin budget, and only then blocks.
+
+Spinning pays only while the spinning process has a core to itself: a spinner on a core
+that another busy process needs steals that process's time. The callers enable it only when
+the processes taking part fit the usable cores (:func:`usable_cores`), and :class:`Waiter`
+adapts: after ``MISSES`` spins in a row that ran out (a learner's gradient steps between env
+steps, an evaluation env left idle) it blocks at once, spinning only every ``PROBE``-th wait
+to see whether messages come quickly again.
+"""
+
+from __future__ import annotations
+
+import os
+import select
+import time
+from multiprocessing.connection import Connection
+
+DEFAULT_SPIN = 300e-6
+"""how long a waiter polls before it blocks [s]"""
+MISSES = 8
+"""spins in a row that ran out before a waiter stops spinning"""
+PROBE = 16
+"""a waiter that stopped spinning still spins every this many waits"""
+
+
+def usable_cores() -> int:
+    """Cores this process may run on (its CPU affinity), at least 1."""
+    try:
+        return max(len(os.sched_getaffinity(0)), 1)
+    except (AttributeError, OSError):  # pragma: no cover - platforms without affinity
+        return max(os.cpu_count() or 1, 1)
+
+
+class Waiter:
+    """Waits for ``conn`` to become readable, polling for up to ``spin`` [s] first.
+
+    Args:
+        conn: the connection to wait on.
+        spin: the spin budget [s]; 0 always blocks at once.
+    """
+
+    def __init__(self, conn: Connection, spin: float = DEFAULT_SPIN) -> None:
+        self.conn = conn
+        self.spin = max(float(spin), 0.0)
+        self.misses = 0
+        """spins in a row that ran out"""
+        self._waits = 0
+        # one poll object for the connection's lifetime: Connection.poll builds a selector
+        # per call (~3 µs), a registered poll object answers in ~0.3 µs
+        self._poller = select.poll()
+        self._poller.register(conn.fileno(), select.POLLIN | select.POLLHUP | select.POLLERR)
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Wait until a message (or the end of the connection) is there; False if
+        ``timeout`` [s] passed first (None: no limit)."""
+        start = time.perf_counter()
+        poll = self._poller.poll
+        self._waits += 1
+        if self.spin > 0.0 and (self.misses < MISSES or self._waits % PROBE == 0):
+            end = start + self.spin
+            clock = time.perf_counter
+            while clock() < end:
+                if poll(0):
+                    self.misses = 0
+                    return True
+            self.misses += 1
+        left = None if timeout is None else max(timeout - (time.perf_counter() - start), 0.0)
+        return bool(poll(None if left is None else int(left * 1000.0 + 0.999)))

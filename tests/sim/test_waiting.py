@@ -1,0 +1,70 @@
+"""Waiter: poll a socket for a spin budget before blocking, stop spinning when spins keep
+running out, probe now and then; real sockets, a real thread as the other side."""
+
+from __future__ import annotations
+
+import socket
+import threading
+import time
+from multiprocessing.connection import Connection
+
+from sumo_rl_drive.sim.waiting import MISSES, PROBE, Waiter, usable_cores
+
+
+def _pair() -> tuple[Connection, Connection]:
+    a, b = socket.socketpair()
+    return Connection(a.detach()), Connection(b.detach())
+
+
+def _send_later(conn: Connection, delay: float) -> threading.Thread:
+    thread = threading.Thread(target=lambda: (time.sleep(delay), conn.send_bytes(b"x")))
+    thread.start()
+    return thread
+
+
+def test_a_message_already_there_is_seen_at_once_and_counts_no_miss() -> None:
+    ours, theirs = _pair()
+    waiter = Waiter(ours, spin=0.01)
+    theirs.send_bytes(b"x")
+    assert waiter.wait(timeout=1.0)
+    assert ours.recv_bytes() == b"x"
+    assert waiter.misses == 0
+
+
+def test_a_timeout_without_message_returns_false() -> None:
+    ours, _theirs = _pair()
+    assert not Waiter(ours, spin=0.001).wait(timeout=0.02)
+    assert not Waiter(ours, spin=0.0).wait(timeout=0.02)
+
+
+def test_spins_that_run_out_stop_the_spinning_and_a_caught_message_resets_the_count() -> None:
+    ours, theirs = _pair()
+    waiter = Waiter(ours, spin=0.002)
+    for _ in range(MISSES):  # each message comes after the spin ran out
+        thread = _send_later(theirs, 0.01)
+        assert waiter.wait(timeout=5.0)
+        ours.recv_bytes()
+        thread.join()
+    assert waiter.misses == MISSES
+    # no spin now (the probe comes every PROBE-th wait): the count stays, the wait still works
+    thread = _send_later(theirs, 0.01)
+    assert waiter.wait(timeout=5.0)
+    ours.recv_bytes()
+    thread.join()
+    assert waiter.misses in (MISSES, MISSES + 1)
+    # a probe that catches its message: spinning again
+    for _ in range(PROBE):
+        theirs.send_bytes(b"x")
+        assert waiter.wait(timeout=5.0)
+        ours.recv_bytes()
+    assert waiter.misses == 0
+
+
+def test_a_closed_other_end_wakes_the_waiter() -> None:
+    ours, theirs = _pair()
+    theirs.close()
+    assert Waiter(ours, spin=0.001).wait(timeout=1.0)
+
+
+def test_usable_cores_is_at_least_one() -> None:
+    assert usable_cores() >= 1
