@@ -142,8 +142,8 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             "floor: moveToXY + simulationStep with as many vehicles in SUMO, same run)"
         )
         for col in (
-            "task", "steps/s", "with resets", "with resets (CPU)", "step [µs]", "reset [ms]",
-            "vehicles", "floor [µs]", "target [µs]", "× floor",
+            "task", "steps/s", "with resets", "with resets (CPU)", "step [µs]", "step CPU [µs]",
+            "reset [ms]", "vehicles", "floor [µs]", "floor CPU [µs]", "target [µs]", "× floor",
         ):  # fmt: skip
             et.add_column(col, justify="right")
         for row in env_rows:
@@ -151,8 +151,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             et.add_row(
                 row.task, f"{row.steps_per_s:,.0f}", f"{row.steps_per_s_with_resets:,.0f}",
                 f"{row.cpu_steps_per_s_with_resets:,.0f}", f"{row.step_us:.0f}",
-                f"{row.reset_ms:.2f}", f"{row.vehicles:.1f}",
-                f"{row.floor_step_us:.0f}", f"{row.target_step_us:.0f}", f"{d['vs_floor']:.1f}",
+                f"{row.cpu_step_us:.0f}", f"{row.reset_ms:.2f}", f"{row.vehicles:.1f}",
+                f"{row.floor_step_us:.0f}", f"{row.floor_cpu_us:.0f}",
+                f"{row.target_step_us:.0f}", f"{d['vs_floor']:.1f}",
             )  # fmt: skip
         console.print(et)
         results["envs"] = [

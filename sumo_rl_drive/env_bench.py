@@ -1,7 +1,8 @@
 """Throughput of the registered envs against their true SUMO floor (``sumo-rl-drive bench``).
 
-Per task, in one run: random actions in one process, the step time with resets timed apart,
-the throughput a learner sees with the resets included, and the floor: what SUMO itself must
+Per task, in one run: random actions in one process, the step time with resets timed apart
+(wall clock, and this process's CPU time: the figure to compare on a shared machine), the
+throughput a learner sees with the resets included, and the floor: what SUMO itself must
 cost for the same scene -- ``moveToXY`` of one vehicle and ``simulationStep`` on the same map
 with as many vehicles as the env had in SUMO (its mean over the timed steps), measured right
 after the env.
@@ -43,6 +44,7 @@ class EnvBenchRow:
     cpu_with_resets_us: float = math.nan  # this process's CPU time per step, resets included
     floor_cpu_us: float = math.nan  # the floor in this process's CPU time [µs]
     floor_vehicles: float = math.nan  # mean vehicles in SUMO during the floor's steps
+    cpu_step_us: float = math.nan  # this process's CPU time per env.step, resets apart [µs]
 
     @property
     def steps_per_s(self) -> float:
@@ -158,7 +160,7 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
         t = time.perf_counter()
         env.reset(seed=seed)
         reset_times.append(time.perf_counter() - t)
-        step_time, counted = 0.0, []
+        step_time, counted, reset_cpu = 0.0, [], 0.0
         actions = [env.action_space.sample() for _ in range(steps)]  # drawn outside the timing
         cpu = time.process_time()
         for i, action in enumerate(actions):
@@ -168,9 +170,11 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
             if i % 10 == 0:
                 counted.append(_sumo_vehicles(env))
             if term or trunc:
+                c = time.process_time()
                 t = time.perf_counter()
                 env.reset()
                 reset_times.append(time.perf_counter() - t)
+                reset_cpu += time.process_time() - c
         cpu = time.process_time() - cpu - len(counted) * _count_cost(env)
         network, traffic = env.config.network, env.config.traffic
         lane, pixels = env.spawns[0][0], bool(env.config.pixels)
@@ -193,4 +197,5 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
         cpu_with_resets_us=1e6 * cpu / steps,
         floor_cpu_us=floor_cpu,
         floor_vehicles=floor_vehicles,
+        cpu_step_us=1e6 * (cpu - reset_cpu) / steps,
     )

@@ -44,6 +44,8 @@ def test_bench_writes_json(tmp_path: Path) -> None:
     (env,) = results["envs"]
     assert env["task"] == "LaneKeeping-v0" and len(env["rounds_steps_per_s"]) == 2
     assert env["steps_per_s"] in env["rounds_steps_per_s"]  # the median round's
+    # CPU time per step with the resets apart: at most the CPU time with them included
+    assert 0 < env["cpu_step_us"] <= env["cpu_with_resets_us"]
     rows = results["sim"]
     assert rows[0]["network"] == "rural_junctions"
     assert rows[0]["reset_ms"] > 0 and rows[0]["vehicles"] == 16
