@@ -148,8 +148,13 @@ def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbo
     if ego is not None:
         others.remove(vid)
     rows = [results[k] for k in others]
-    # one (N, 7) array: x, y, z, angle, length, width, speed
-    data = np.array([r[p3] + (r[ang], r[ln], r[wd], r[sp]) for r in rows], dtype=float)
+    # one (N, 7) array: x, y, z, angle, length, width, speed (from one flat list: numpy reads
+    # that faster than a list of rows)
+    flat: list[float] = []
+    for r in rows:
+        flat.extend(r[p3])
+        flat += (r[ang], r[ln], r[wd], r[sp])
+    data = np.array(flat, dtype=float).reshape(-1, 7)
     horizontal = np.hypot(data[:, 0] - ex, data[:, 1] - ey)
     keep = same_level(data[:, 2] - ez, horizontal)
     kept: tuple[str, ...] = tuple(others)
