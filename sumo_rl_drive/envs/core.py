@@ -10,7 +10,7 @@ what belongs to the one learning car lives in its :class:`~sumo_rl_drive.envs.ag
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, cast
 
 import gymnasium as gym
 import numpy as np
@@ -22,6 +22,7 @@ from sumo_rl_drive.envs.errors import ResetNeededError
 from sumo_rl_drive.envs.navigation import Navigator
 from sumo_rl_drive.envs.observations import VECTORS, PixelObservation, VectorObservation
 from sumo_rl_drive.envs.rewards import REWARDS
+from sumo_rl_drive.envs.solo import SoloEngine
 from sumo_rl_drive.envs.spawn import resolve_spawns
 from sumo_rl_drive.envs.state import DrivingState
 from sumo_rl_drive.errors import ConfigError
@@ -29,7 +30,7 @@ from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim import SessionConfig, SumoSession, resolve_network
 from sumo_rl_drive.sim.egos import EgoReport
 from sumo_rl_drive.sim.errors import RecoveryError
-from sumo_rl_drive.sim.protocol import EpisodeSpec
+from sumo_rl_drive.sim.protocol import EngineCommands, EpisodeSpec
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.sim.twins import virtual_report
 from sumo_rl_drive.vehicle.ego import EgoVehicle
@@ -154,6 +155,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
         self.agent = self.new_agent(EGO, streams="env")
         self._virtual = virtual_report(EGO)  # SUMO's report of an ego without a twin
         self._solo = self.config.solo  # (a frozen config: computed once, read every step)
+        self._solo_engine: SoloEngine | None = None  # for this session (solo tasks)
         self.observation_builder = self.agent.observation_builder
         self.reward_fn = self.agent.reward_fn
         self.observation_space = self.observation_builder.space()
@@ -209,7 +211,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
         session = self._session()
         session.end_episode()
         self._restarts_at_reset = session.restarts
-        engine = session.engine
+        engine = self._engine(session)
         rng = seeds.rng("env.spawn")
         index = int(rng.integers(len(self.spawns)))
         if options and "spawn" in options:
@@ -217,10 +219,15 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
         lane, s = self.spawns[index]
         cfg = self.config
         car = self.agent.prepare(lane, s, engine, seeds, twin=not cfg.solo)
-        step = engine.begin_episode(
-            EpisodeSpec(episode_seed, (car,), cfg.traffic, cfg.neighbour_radius)
-        )
-        state = self.agent.begin(step.egos[EGO], engine)
+        solo = self._solo_engine
+        if solo is not None and solo.begun:  # nothing in SUMO to set up again
+            report = self._virtual
+        else:
+            spec = EpisodeSpec(episode_seed, (car,), cfg.traffic, cfg.neighbour_radius)
+            report = engine.begin_episode(spec).egos[EGO]
+            if solo is not None:
+                solo.begun = True
+        state = self.agent.begin(report, engine)
         self._has_state = True
         self._last_obs = self.agent.observation()
         return self._last_obs, self._info(state)
@@ -242,7 +249,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
             )
         agent = self.agent
         assert self.session is not None
-        engine = self.session.engine
+        engine = self._engine(self.session)
         try:
             # 1. apply the action, 2. simulate (no SUMO twin: nothing in SUMO to move or read)
             if self._solo:
@@ -299,6 +306,16 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
             )
 
     # ------------------------------------------------------------------ internals
+    def _engine(self, session: SumoSession) -> EngineCommands:
+        """The session's engine; for a car without a SUMO twin wrapped in a
+        :class:`SoloEngine` (one per session)."""
+        if not self._solo:
+            return session.engine
+        solo = self._solo_engine
+        if solo is None or solo.engine is not session.engine:
+            solo = self._solo_engine = SoloEngine(session.engine)
+        return cast(EngineCommands, solo)
+
     def _simulation_lost(self, exc: RecoveryError) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         """The simulation worker was lost and its replacement could not replay the episode:
         the episode ends here, truncated, with the last observation, reward 0 and
