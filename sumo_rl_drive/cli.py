@@ -662,7 +662,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--steps", type=int, default=run_defaults.DEFAULT_STEPS, help="environment steps"
     )
     tr.add_argument(
-        "--n-envs", type=int, default=1, help="training envs (more than 1: one process each)"
+        "--n-envs",
+        type=int,
+        default=1,
+        help="training envs (more than 1: make_vec_env, blocks here and in worker processes)",
     )
     tr.add_argument(
         "--set", action="append", metavar="KEY=VALUE",

@@ -9,8 +9,9 @@ rounds:
 
 - one env in this process (SB3 ``DummyVecEnv``): the baseline;
 - SB3's ``SubprocVecEnv`` with 2 workers (one pipe round trip per env and step);
-- :func:`sumo_rl_drive.vec_env.make_vec_env` with 2 envs on 2 workers, and with 8 envs
-  (several per worker where the task allows).
+- :func:`sumo_rl_drive.vec_env.make_vec_env` on two processes (this one stepping its block
+  while one worker steps the other): 2 envs, and 8 envs (4 + 4);
+- ``make_vec_env`` with 8 envs in 2 workers, this process only waiting (``local_block=False``).
 
 The ratios mean something only on an otherwise idle machine: each worker's answer waits for
 the scheduler, so other work on the cores shows up as a lower ratio.
@@ -44,8 +45,11 @@ def _configurations(task: str) -> dict[str, Callable[[], Any]]:
     return {
         BASELINE: lambda: DummyVecEnv([one]),
         "SubprocVecEnv, 2 workers": lambda: SubprocVecEnv([one, one]),
-        "make_vec_env, 2 envs on 2 workers": lambda: make_vec_env(task, 2, n_workers=2),
-        "make_vec_env, 8 envs": lambda: make_vec_env(task, 8),
+        "make_vec_env, 2 envs: 1 here + 1 in a worker": lambda: make_vec_env(task, 2, n_workers=1),
+        "make_vec_env, 8 envs: 4 here + 4 in a worker": lambda: make_vec_env(task, 8, n_workers=1),
+        "make_vec_env, 8 envs in 2 workers": lambda: make_vec_env(
+            task, 8, n_workers=2, local_block=False
+        ),
     }
 
 

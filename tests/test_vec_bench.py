@@ -11,7 +11,7 @@ from sumo_rl_drive.vec_bench import BASELINE, bench_vec
 
 def test_bench_vec_times_every_configuration() -> None:
     rows = bench_vec(["LaneKeeping-v0"], env_steps=80, rounds=1)
-    assert rows[0].configuration == BASELINE and len({r.configuration for r in rows}) == 4
+    assert rows[0].configuration == BASELINE and len({r.configuration for r in rows}) == 5
     assert {r.task for r in rows} == {"LaneKeeping-v0"}
     assert rows[0].ratio == 1.0
     for r in rows:
@@ -23,5 +23,5 @@ def test_bench_vec_command_writes_json(tmp_path: Path) -> None:
     args = ["bench", "--vec", "--vec-tasks", "CruiseControl-v0", "--steps", "40", "--rounds", "1"]
     assert main([*args, "--json", str(out)]) == 0
     rows = json.loads(out.read_text())["vec"]
-    assert [r["task"] for r in rows] == ["CruiseControl-v0"] * 4
+    assert [r["task"] for r in rows] == ["CruiseControl-v0"] * 5
     assert rows[0]["configuration"] == BASELINE

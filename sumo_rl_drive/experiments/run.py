@@ -92,7 +92,8 @@ class RunSpec(BaseModel):
     seed: NonNegativeInt = Field(default=0, description="seed of the model and the envs")
     steps: PositiveInt = Field(default=DEFAULT_STEPS, description="environment steps [steps]")
     n_envs: PositiveInt = Field(
-        default=1, description="training envs (more than 1: one subprocess each)"
+        default=1,
+        description="training envs (more than 1: make_vec_env, blocks here and in workers)",
     )
     eval_every: PositiveInt = Field(
         default=DEFAULT_EVAL_EVERY, description="environment steps between checkpoints [steps]"
@@ -257,8 +258,9 @@ def make_train_env(
     task: str, action_type: str, n_envs: int, sim_isolation: Isolation = "auto"
 ) -> Any:
     """The training VecEnv: one env in this process, or ``n_envs`` made by
-    :func:`~sumo_rl_drive.vec_env.make_vec_env` (worker processes, a block of envs stepped
-    per message, observations in shared memory), each wrapped in SB3's ``Monitor``;
+    :func:`~sumo_rl_drive.vec_env.make_vec_env` (a block of envs in this process and blocks in
+    worker processes, each stepped per message, observations in shared memory), each wrapped
+    in SB3's ``Monitor``;
     ``sim_isolation`` is passed to every env."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 

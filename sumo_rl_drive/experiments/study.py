@@ -115,7 +115,8 @@ class StudySpec(BaseModel):
         description="fixed-seed evaluation episodes per checkpoint (number or task mapping)",
     )
     n_envs: PositiveInt = Field(
-        default=1, description="training envs per run (more than 1: one process each)"
+        default=1,
+        description="training envs per run (more than 1: make_vec_env, blocks here and in workers)",
     )
     overrides: dict[str, dict[str, Any]] = Field(
         default_factory=dict,
