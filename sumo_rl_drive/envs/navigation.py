@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_rl_drive.envs.config import NavigationConfig
+from sumo_rl_drive.frozen import fast_init
 from sumo_rl_drive.road.base import RoadMap
 from sumo_rl_drive.sim.errors import RouteNotFoundError
 from sumo_rl_drive.sim.protocol import EngineCommands
@@ -17,6 +18,7 @@ from sumo_rl_drive.sim.topology import Topology
 MAX_TRIES = 100
 
 
+@fast_init
 @dataclass(frozen=True)
 class NavigationStatus:
     """The navigation facts of one step."""

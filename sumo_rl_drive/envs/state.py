@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from sumo_rl_drive.frozen import fast_init
 from sumo_rl_drive.road.base import LaneChange
 from sumo_rl_drive.vehicle.collision import Collision
 from sumo_rl_drive.vehicle.dynamics import VehicleState
@@ -15,6 +16,7 @@ from sumo_rl_drive.vehicle.geometry import Box2D
 NO_FRONT_DISTANCE = 100.0  # distance reported when no vehicle is ahead within it [m]
 
 
+@fast_init
 @dataclass(frozen=True)
 class Controls:
     """Absolute control values in [-1, 1]: unified throttle (< 0 brakes) and steering."""
@@ -23,6 +25,7 @@ class Controls:
     steer: float = 0.0
 
 
+@fast_init
 @dataclass(frozen=True)
 class Scene:
     """What a renderer draws: the ego and the vehicles around it on its level.
@@ -45,6 +48,7 @@ class Scene:
     target: tuple[float, float] | None = None
 
 
+@fast_init
 @dataclass(frozen=True)
 class DrivingState:
     """Everything about one step that an observation or a reward may use.

@@ -18,6 +18,8 @@ from enum import Enum
 import numpy as np
 from numpy.typing import NDArray
 
+from sumo_rl_drive.frozen import fast_init
+
 FloatArray = NDArray[np.float64]
 
 
@@ -76,6 +78,7 @@ class Lane:
     turnarounds: tuple[str, ...] = ()
 
 
+@fast_init
 @dataclass(frozen=True)
 class LanePose:
     """Where a pose is relative to a lane.

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from sumo_rl_drive.frozen import fast_init
 from sumo_rl_drive.sim.junctions import JunctionView
 from sumo_rl_drive.sim.neighbours import Neighbours
 from sumo_rl_drive.sim.obstacles import Obstacle
@@ -15,6 +16,7 @@ from sumo_rl_drive.sim.obstacles import Obstacle
 EGO_TYPE = "srd_ego"
 
 
+@fast_init
 @dataclass(frozen=True)
 class StepReport:
     """What happened in one simulation step."""
@@ -25,6 +27,7 @@ class StepReport:
     arrived: tuple[str, ...]  # vehicles that left the simulation
 
 
+@fast_init
 @dataclass(frozen=True)
 class EgoMove:
     """Where to put an ego this step (SUMO's reference point: the front-bumper centre).
@@ -46,6 +49,7 @@ class EgoMove:
     lane: int = -1
 
 
+@fast_init
 @dataclass(frozen=True)
 class EgoReport:
     """What one ego perceives after a step.
@@ -73,6 +77,7 @@ class EgoReport:
     junction: JunctionView | None = None
 
 
+@fast_init
 @dataclass(frozen=True)
 class EgoStep:
     """The result of one :meth:`SumoEngine.step_egos` call."""

@@ -22,6 +22,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from sumo_rl_drive.frozen import fast_init
+
 JUNCTION_RANGE = 50.0  # the next junction is watched from this far before its stop line [m]
 FOE_RANGE = 80.0  # foes are watched from this far before their stop line [m]
 CLAIM_HORIZON = 6.0  # a foe reaching its stop line within this has a claim [s]
@@ -30,6 +32,7 @@ STANDING = 0.1  # below this a vehicle stands [m/s]
 STOP_STATES = frozenset("ryYu")  # red, yellow, red-yellow: the ego may not enter
 
 
+@fast_init
 @dataclass(frozen=True)
 class JunctionFoe:
     """A vehicle on a link that crosses (or merges with) the ego's at the same junction.
@@ -53,6 +56,7 @@ class JunctionFoe:
     claim: bool
 
 
+@fast_init
 @dataclass(frozen=True)
 class JunctionView:
     """The ego's current or next junction after a step.

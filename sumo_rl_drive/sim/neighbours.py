@@ -14,6 +14,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from sumo_rl_drive.frozen import fast_init
+
 LEVEL_TOLERANCE = 3.0  # [m]
 MAX_GRADE = 0.07  # steepest ramp expected [-]
 
@@ -35,6 +37,7 @@ def _vars(api: Any) -> tuple[int, ...]:
     return _VARS
 
 
+@fast_init
 @dataclass(frozen=True)
 class Neighbours:
     """Vehicles near an ego (the ego itself excluded), as arrays in one order.

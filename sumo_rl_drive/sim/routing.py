@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from enum import IntEnum
 from typing import Any
 
+from sumo_rl_drive.frozen import fast_init
 from sumo_rl_drive.sim.errors import RouteNotFoundError, UnknownIdError
 from sumo_rl_drive.sim.topology import Topology
 
@@ -146,6 +147,7 @@ def plan_steps(topo: Topology, edges: tuple[str, ...]) -> list[RouteStep]:
     return steps
 
 
+@fast_init
 @dataclass(frozen=True)
 class NavigationState:
     """Where a vehicle is along a route and what it is told."""

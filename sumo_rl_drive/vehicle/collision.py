@@ -8,6 +8,7 @@ from enum import Enum
 
 import numpy as np
 
+from sumo_rl_drive.frozen import fast_init
 from sumo_rl_drive.road.base import LanePose, RoadMap
 from sumo_rl_drive.sim.egos import EGO_TYPE
 from sumo_rl_drive.sim.neighbours import Neighbours
@@ -29,6 +30,7 @@ class CollisionKind(Enum):
     EGO = "ego"  # another learning car of the same simulation
 
 
+@fast_init
 @dataclass(frozen=True)
 class Collision:
     """The outcome of a collision check."""
