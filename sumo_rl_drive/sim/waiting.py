@@ -9,9 +9,11 @@ short spin budget, and only then blocks.
 Spinning pays only while the spinning process has a core to itself: a spinner on a core
 that another busy process needs steals that process's time. The callers enable it only when
 the processes taking part fit the usable cores (:func:`usable_cores`), and :class:`Waiter`
-adapts: after ``MISSES`` spins in a row that ran out (a learner's gradient steps between env
-steps, an evaluation env left idle) it blocks at once, spinning only every ``PROBE``-th wait
-to see whether messages come quickly again.
+adapts: after ``MISSES`` spins in a row that failed it blocks at once, spinning only every
+``PROBE``-th wait to see whether spinning pays again. A spin fails when it runs out (a
+learner's gradient steps between env steps, an evaluation env left idle) or when the spinner
+got less than ``MIN_CPU_SHARE`` of the CPU while it spun (other work on the cores: the
+process it waits for may need that core).
 """
 
 from __future__ import annotations
@@ -27,6 +29,8 @@ MISSES = 8
 """spins in a row that ran out before a waiter stops spinning"""
 PROBE = 16
 """a waiter that stopped spinning still spins every this many waits"""
+MIN_CPU_SHARE = 0.5
+"""a spin in which this process ran less than this share of the wall time failed"""
 
 
 def usable_cores() -> int:
@@ -65,10 +69,17 @@ class Waiter:
         if self.spin > 0.0 and (self.misses < MISSES or self._waits % PROBE == 0):
             end = start + self.spin
             clock = time.perf_counter
-            while clock() < end:
+            cpu = time.thread_time()
+            now = start
+            while now < end:
                 if poll(0):
-                    self.misses = 0
+                    wall = clock() - start
+                    if time.thread_time() - cpu >= MIN_CPU_SHARE * wall:
+                        self.misses = 0
+                    else:  # descheduled while spinning: the cores are wanted elsewhere
+                        self.misses += 1
                     return True
+                now = clock()
             self.misses += 1
         left = None if timeout is None else max(timeout - (time.perf_counter() - start), 0.0)
         return bool(poll(None if left is None else int(left * 1000.0 + 0.999)))

@@ -68,3 +68,42 @@ def test_a_closed_other_end_wakes_the_waiter() -> None:
 
 def test_usable_cores_is_at_least_one() -> None:
     assert usable_cores() >= 1
+
+
+def test_a_spin_that_other_work_on_the_core_starves_counts_as_failed() -> None:
+    """Two busy processes share this process's one core: a spin gets about a third of it, so
+    it counts as failed even though the message came within the budget."""
+    import os
+    import subprocess
+    import sys
+
+    before = os.sched_getaffinity(0)
+    core = min(before)
+    hog = f"import os; os.sched_setaffinity(0, {{{core}}})\nwhile True: pass"
+    hogs = [subprocess.Popen([sys.executable, "-c", hog]) for _ in range(2)]
+    try:
+        time.sleep(0.3)  # the hogs are running
+        os.sched_setaffinity(0, {core})
+        ours, theirs = _pair()
+        waiter = Waiter(ours, spin=0.2)
+        thread = _send_later(theirs, 0.08)
+        assert waiter.wait(timeout=5.0)  # the message comes within the budget...
+        ours.recv_bytes()
+        thread.join()
+        assert waiter.misses == 1  # ...but the spinner got too little of the core
+    finally:
+        os.sched_setaffinity(0, before)
+        for h in hogs:
+            h.kill()
+            h.wait()
+    # with the core to itself the same wait succeeds (a few tries: other work on this machine
+    # may take the core now and then)
+    results = []
+    for _ in range(3):
+        alone = Waiter(ours, spin=0.2)
+        thread = _send_later(theirs, 0.02)
+        assert alone.wait(timeout=5.0)
+        ours.recv_bytes()
+        thread.join()
+        results.append(alone.misses)
+    assert 0 in results
