@@ -61,6 +61,6 @@ def fast_init(cls: type[T]) -> type[T]:
     init = namespace["__init__"]
     init.__qualname__ = f"{cls.__qualname__}.__init__"
     init.__module__ = cls.__module__
-    init.dataclass_init = cls.__init__  # type: ignore[misc]
-    cls.__init__ = init  # type: ignore[misc]
+    init.dataclass_init = cls.__init__
+    setattr(cls, "__init__", init)  # noqa: B010 (assigning a method: mypy refuses the plain form)
     return cls

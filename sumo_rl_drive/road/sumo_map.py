@@ -94,6 +94,8 @@ class SumoRoadMap(RoadMap):
         self._lane_no = {lid: i for i, lid in enumerate(self._lane_ids)}
         self._widths = np.array([lanes[k].width for k in self._lane_ids])
         self._cum = {k: _cumulative(lanes[k].shape) for k in self._lane_ids}
+        # per lane, built on first use: the cumulative lengths and the 3-D points as floats
+        self._polylines: dict[str, tuple[list[float], list[tuple[float, float, float]]]] = {}
         self._keep = {  # a lane and the lanes it leads to, as lane numbers
             k: np.array([self._lane_no[k], *(self._lane_no[s] for s in lanes[k].successors)])
             for k in self._lane_ids
@@ -411,15 +413,22 @@ class SumoRoadMap(RoadMap):
         while s < 0.0 and lane.prev_straight is not None:
             lane = self.lanes[lane.prev_straight]
             s += lane.length
-        cum = self._cum[lane.id]
-        s = min(max(s, 0.0), float(cum[-1]))
-        shape = lane.shape
-        i = int(np.searchsorted(cum, s, side="right")) - 1
+        # the numpy arithmetic (searchsorted, one interpolation of the 3-D points) on Python
+        # floats: the same values for less
+        polyline = self._polylines.get(lane.id)
+        if polyline is None:
+            polyline = self._polylines[lane.id] = (
+                self._cum[lane.id].tolist(),
+                [tuple(p) for p in lane.shape.tolist()],
+            )
+        cum, shape = polyline
+        s = min(max(s, 0.0), cum[-1])
+        i = bisect_right(cum, s) - 1
         i = min(max(i, 0), len(cum) - 2)
         seg = cum[i + 1] - cum[i]
         f = (s - cum[i]) / seg if seg > 0 else 0.0
-        p = shape[i] + f * (shape[i + 1] - shape[i])
-        return float(p[0]), float(p[1]), float(p[2])
+        (x0, y0, z0), (x1, y1, z1) = shape[i], shape[i + 1]
+        return float(x0 + f * (x1 - x0)), float(y0 + f * (y1 - y0)), float(z0 + f * (z1 - z0))
 
     def curvature(self, lane: str, s: float, span: float = 20.0) -> float:
         """See :meth:`RoadMap.curvature`. For the default span the curvature is sampled every

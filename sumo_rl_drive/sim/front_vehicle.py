@@ -44,6 +44,7 @@ class FrontVehicle:
         self._next_change = 0.0  # simulation time of the next speed change [s]
         self._leave_at = 0.0  # [s]
         self._route_counter = 0
+        self._step_length: float | None = None  # SUMO's step [s], asked once
 
     def configure(self, config: FrontVehicleConfig) -> None:
         self.config = config
@@ -85,7 +86,7 @@ class FrontVehicle:
             self.present = False  # arrived or removed by SUMO
         if not self.present:
             rate = self.config.appear_rate
-            if rate > 0 and self.rng.random() < rate * self.api.simulation.getDeltaT():
+            if rate > 0 and self.rng.random() < rate * self._delta_t():
                 self._appear()
             return
         if self.vid not in alive:
@@ -97,6 +98,12 @@ class FrontVehicle:
             self._new_speed(now)
             self.speed_changes += 1
         self._extend_route()
+
+    def _delta_t(self) -> float:
+        """SUMO's step length [s] (fixed for the simulation: asked once)."""
+        if self._step_length is None:
+            self._step_length = float(self.api.simulation.getDeltaT())
+        return self._step_length
 
     def remove(self) -> None:
         if self.present:

@@ -45,6 +45,7 @@ class Obstacles:
         self.placed = 0
         self.removed = 0
         self._counter = 0
+        self._step_length: float | None = None  # SUMO's step [s], asked once
 
     def configure(self, config: ObstacleConfig) -> None:
         self.config = config
@@ -94,9 +95,15 @@ class Obstacles:
         if (
             rate > 0
             and len(self.active) < self.config.max_active
-            and self.rng.random() < rate * self.api.simulation.getDeltaT()
+            and self.rng.random() < rate * self._delta_t()
         ):
             self.place()
+
+    def _delta_t(self) -> float:
+        """SUMO's step length [s] (fixed for the simulation: asked once)."""
+        if self._step_length is None:
+            self._step_length = float(self.api.simulation.getDeltaT())
+        return self._step_length
 
     def place(self, distance: float | None = None) -> Obstacle | None:
         """Put an obstacle ``distance`` [m] ahead of the ego (default: drawn) in its lane."""

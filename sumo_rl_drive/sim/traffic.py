@@ -53,6 +53,7 @@ class BackgroundTraffic:
         )
         self._weights = weights / weights.sum()
         self._type_ready = False
+        self._step_length: float | None = None  # SUMO's step [s], asked once per episode
 
     # ------------------------------------------------------------------ lifecycle
     def configure(self, config: TrafficConfig) -> None:
@@ -67,6 +68,7 @@ class BackgroundTraffic:
         self._counter = 0
         self._egos = egos
         self._type_ready = False
+        self._step_length = None
         self._fill(limit=None)
 
     def set_egos(self, egos: tuple[str, ...]) -> None:
@@ -98,7 +100,9 @@ class BackgroundTraffic:
                 self.stats.arrived += 1
         if not self.ids and self.target() == 0:
             return
-        step = round(self.api.simulation.getTime() / self.api.simulation.getDeltaT())
+        if self._step_length is None:
+            self._step_length = self.api.simulation.getDeltaT()
+        step = round(self.api.simulation.getTime() / self._step_length)
         if step % 10 == 0:
             self._resync()
             self._extend_routes()
