@@ -162,7 +162,7 @@ def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbo
     keep = same_level(data[:, 2] - ez, horizontal)
     kept: tuple[str, ...] = tuple(others)
     dropped: tuple[str, ...] = ()
-    if not keep.all():
+    if False in keep.tolist():  # (ndarray.all costs more for a few entries)
         kept = tuple(k for k, m in zip(others, keep, strict=True) if m)
         dropped = tuple(k for k, m in zip(others, keep, strict=True) if not m)
         data = data[keep]
@@ -176,6 +176,6 @@ def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbo
         length=data[:, 4],
         width=data[:, 5],
         speed=data[:, 6],
-        types=tuple(r[ty] for r in rows),
+        types=tuple([r[ty] for r in rows]),
         other_level=dropped,
     )

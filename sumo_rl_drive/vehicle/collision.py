@@ -90,9 +90,9 @@ def check_collision(
     """
     if len(neighbours):
         centres, yaws = boxes if boxes is not None else neighbour_boxes(neighbours)
-        hit = overlaps_any(ego, centres, yaws, neighbours.length, neighbours.width)
-        if hit.any():
-            i = int(np.flatnonzero(hit)[0])
+        hit = overlaps_any(ego, centres, yaws, neighbours.length, neighbours.width).tolist()
+        if True in hit:
+            i = hit.index(True)  # the first overlap
             return Collision(_kind_of(neighbours.types[i]), neighbours.ids[i], "boxes")
     if road is not None and not road.box_on_road(
         ego.x, ego.y, ego.yaw, ego.length, ego.width, pose, z

@@ -123,7 +123,7 @@ def overlaps_any(
     # boxes whose circumscribed circles are apart cannot overlap (the common case: no SAT)
     reach = math.hypot(hla, hwa) + np.hypot(hlb, hwb)
     near = tx * tx + ty * ty <= reach * reach
-    if not near.any():
+    if True not in near.tolist():  # (ndarray.any costs more for a few entries)
         return near
     yaw_b = np.asarray(yaws, dtype=np.float64)
     ca, sa = math.cos(ego.yaw), math.sin(ego.yaw)
