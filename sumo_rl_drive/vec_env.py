@@ -10,9 +10,9 @@ one process cost no IPC at all; a task with a SUMO twin runs one env per process
 in that process).
 
 Waiting for an answer (and a worker waiting for its next command) polls for a short spin
-budget before it blocks (:mod:`sumo_rl_drive.sim.waiting`), when the stepping processes fit
-the usable cores: on the virtual machines measured here a blocked process costs 50-100 µs to
-wake, as much as a step.
+budget before it blocks (:mod:`sumo_rl_drive.sim.waiting`), when this process and the
+workers fit the usable cores: on the virtual machines measured here a blocked process costs
+50-100 µs to wake, as much as a step.
 
 The workers are their own interpreters (``python -m sumo_rl_drive.vec_worker FD``), not
 multiprocessing children, so a plain script without a main guard, a notebook or a one-liner can
@@ -46,6 +46,10 @@ from sumo_rl_drive.vec_worker import STEP, Block
 
 class VecWorkerError(SumoRlDriveError, RuntimeError):
     """A vector env worker failed (its error and traceback in the message)."""
+
+
+class VecWorkerLostError(VecWorkerError):
+    """A vector env worker died (killed, crashed) or its socket broke."""
 
 
 def env_id(task: str) -> str:
@@ -95,8 +99,8 @@ def make_vec_env(
         monitor: wrap each env in SB3's ``Monitor`` (episode returns in ``info["episode"]``).
         local_block: this process steps a block of the envs too (while the workers step
             theirs); False puts every env in a worker.
-        spin: how long a wait polls before it blocks [s]; default 300 µs when the stepping
-            processes fit the usable cores, else 0.
+        spin: how long a wait polls before it blocks [s]; default 300 µs when this process
+            and the workers fit the usable cores, else 0.
         env_kwargs: passed to ``gym.make`` (``action_type=``, ``sim_isolation=``, ...).
     """
     if n_envs < 1:
@@ -152,27 +156,37 @@ class _Worker:
         self.conn.send(spec)
 
     def send(self, name: str, *args: Any) -> None:
-        self.conn.send_bytes(pickle.dumps((name, args), pickle.HIGHEST_PROTOCOL))
+        self._send(pickle.dumps((name, args), pickle.HIGHEST_PROTOCOL))
 
     def send_step(self) -> None:
         """Step the block on the actions in shared memory."""
-        self.conn.send_bytes(STEP)
+        self._send(STEP)
+
+    def _send(self, message: bytes) -> None:
+        try:
+            self.conn.send_bytes(message)
+        except OSError as exc:
+            raise VecWorkerLostError(f"vector env worker {self.process.pid} died") from exc
 
     def receive(self) -> Any:
         try:
             self.waiter.wait()
             status, payload = pickle.loads(self.conn.recv_bytes())
         except (EOFError, OSError) as exc:
-            raise VecWorkerError(f"vector env worker {self.process.pid} died") from exc
+            raise VecWorkerLostError(f"vector env worker {self.process.pid} died") from exc
         if status != "ok":
-            raise VecWorkerError(f"in vector env worker {self.process.pid}:\n{payload}")
+            error, tb = payload
+            if isinstance(error, BaseException):
+                error.add_note(f"raised in vector env worker {self.process.pid}:\n{tb}")
+                raise error
+            raise VecWorkerError(f"in vector env worker {self.process.pid}:\n{tb}")
         return payload
 
     def close(self) -> None:
         try:
             self.send("close")
             self.conn.poll(10.0)
-        except (EOFError, OSError):
+        except (EOFError, OSError, VecWorkerLostError):
             pass
         try:
             self.process.wait(timeout=10.0)
@@ -194,8 +208,8 @@ class BatchedVecEnv(VecEnv):
         env_kwargs: passed to ``gym.make``.
         monitor: wrap each env in SB3's ``Monitor``.
         local_block: this process steps the first block.
-        spin: how long a wait polls before it blocks [s]; None: 300 µs when the stepping
-            processes fit the usable cores, else 0.
+        spin: how long a wait polls before it blocks [s]; None: 300 µs when this process
+            and the workers fit the usable cores, else 0.
     """
 
     def __init__(
@@ -217,7 +231,7 @@ class BatchedVecEnv(VecEnv):
         observation_space, action_space = probe.observation_space, probe.action_space
         render_mode = probe.render_mode
         probe.close()
-        processes = n_workers + int(local_block)
+        processes = n_workers + 1  # this process waits (spinning) even without a block
         if spin is None:
             spin = DEFAULT_SPIN if processes <= usable_cores() else 0.0
         self.spin = spin
@@ -236,7 +250,7 @@ class BatchedVecEnv(VecEnv):
                 "dones": ((n_envs,), np.dtype(bool)),
             }
         )
-        blocks = _blocks(n_envs, processes)
+        blocks = _blocks(n_envs, n_workers + int(local_block))
         self.local_indices: list[int] = blocks.pop(0) if local_block else []
         self.blocks = blocks
         """env indices per worker"""
@@ -363,6 +377,12 @@ class BatchedVecEnv(VecEnv):
             buffers[key] = np.ndarray(shape, dtype=dtype, buffer=mem.buf)
             layout[key] = (mem.name, shape, dtype.str)
         return buffers, layout
+
+    def observation(self, i: int) -> Any:
+        """A copy of env ``i``'s latest observation (as its env returned it)."""
+        if self.keys == [None]:
+            return np.copy(self._buffers[None][i])
+        return {k: np.copy(v[i]) for k, v in self._buffers.items()}
 
     def _observations(self) -> VecEnvObs:
         if self.keys == [None]:

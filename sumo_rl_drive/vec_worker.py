@@ -81,6 +81,19 @@ class Block:
             out.append(info)
         return out
 
+    def gym_reset(self, seed: int | None, options: dict[str, Any] | None) -> Any:
+        """The first env's ``reset`` (gymnasium's API, for :class:`~sumo_rl_drive.vec_env.
+        WorkerEnv`); the observation to shared memory, the info back."""
+        obs, info = self.envs[0].reset(seed=seed, options=options)
+        self._save(0, obs)
+        return info
+
+    def gym_step(self, action: Any) -> tuple[Any, bool, bool, dict[str, Any]]:
+        """The first env's ``step`` without auto-reset; the observation to shared memory."""
+        obs, reward, terminated, truncated, info = self.envs[0].step(action)
+        self._save(0, obs)
+        return reward, terminated, truncated, info
+
     def _env(self, i: int) -> Any:
         return self.envs[self.indices.index(i)]
 
@@ -155,8 +168,8 @@ def serve(conn: Connection) -> None:
         memory += more
         control = _Control(control_buffers, spec["indices"])
         block = Block(spec, buffers)
-    except BaseException:
-        conn.send_bytes(pickle.dumps(("error", traceback.format_exc())))
+    except BaseException as exc:
+        conn.send_bytes(_error(exc))
         return
     conn.send_bytes(pickle.dumps(("ok", None)))
     waiter = Waiter(conn, spec.get("spin", 0.0))
@@ -169,18 +182,16 @@ def serve(conn: Connection) -> None:
             break
         if raw == STEP:  # the hot path: no pickled command, no pickled actions
             try:
-                answer: tuple[str, Any] = ("ok", control.step(block, control.actions.copy()))
-            except Exception:
-                answer = ("error", traceback.format_exc())
-            conn.send_bytes(dumps(answer, highest))
+                conn.send_bytes(dumps(("ok", control.step(block, control.actions.copy())), highest))
+            except Exception as exc:
+                conn.send_bytes(_error(exc))
             continue
         name, args = pickle.loads(raw)
         if name == "step":  # actions of another dtype or shape than the shared array's
             try:
-                answer = ("ok", control.step(block, *args))
-            except Exception:
-                answer = ("error", traceback.format_exc())
-            conn.send_bytes(dumps(answer, highest))
+                conn.send_bytes(dumps(("ok", control.step(block, *args)), highest))
+            except Exception as exc:
+                conn.send_bytes(_error(exc))
             continue
         if name == "close":
             block.close()
@@ -189,11 +200,20 @@ def serve(conn: Connection) -> None:
             conn.send_bytes(pickle.dumps(("ok", None)))
             break
         try:
-            answer = ("ok", getattr(block, name)(*args))
-        except Exception:
-            answer = ("error", traceback.format_exc())
-        conn.send_bytes(dumps(answer, highest))
+            conn.send_bytes(dumps(("ok", getattr(block, name)(*args)), highest))
+        except Exception as exc:
+            conn.send_bytes(_error(exc))
     conn.close()
+
+
+def _error(exc: BaseException) -> bytes:
+    """An error answer: the exception itself when it pickles (the caller re-raises it with
+    its type, an InvalidActionError stays one), and the worker's traceback."""
+    tb = traceback.format_exc()
+    try:
+        return pickle.dumps(("error", (exc, tb)), pickle.HIGHEST_PROTOCOL)
+    except Exception:
+        return pickle.dumps(("error", (None, tb)), pickle.HIGHEST_PROTOCOL)
 
 
 if __name__ == "__main__":

@@ -138,8 +138,16 @@ def is_discrete_model(model: Any) -> bool:
     return isinstance(model.action_space, gym.spaces.Discrete)
 
 
-def make_eval_env(task: str, action_type: str = "continuous", **kwargs: Any) -> gym.Env[Any, Any]:
-    """The env an evaluation runs on: the task with the given action type."""
+def make_eval_env(
+    task: str, action_type: str = "continuous", in_worker: bool = False, **kwargs: Any
+) -> gym.Env[Any, Any]:
+    """The env an evaluation runs on: the task with the given action type; ``in_worker``: all
+    of it in a worker process (:class:`~sumo_rl_drive.worker_env.WorkerEnv`, what a training
+    run uses beside its training env, which holds this process's SUMO)."""
+    if in_worker:
+        from sumo_rl_drive.worker_env import WorkerEnv
+
+        return WorkerEnv(env_id(task), action_type=action_type, **kwargs)
     return gym.make(env_id(task), action_type=action_type, **kwargs)
 
 

@@ -1,0 +1,125 @@
+"""WorkerEnv: a whole env in a worker process behind gymnasium's API; the same episodes as
+the env in this process, its errors with their types, and a killed worker replaced with the
+episode replayed."""
+
+from __future__ import annotations
+
+import signal
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import sumo_rl_drive  # noqa: F401  (registers the envs)
+from sumo_rl_drive.envs.errors import InvalidActionError
+from sumo_rl_drive.worker_env import WorkerEnv
+
+
+def _bytes(obs: Any) -> bytes:
+    if isinstance(obs, dict):
+        return b"".join(np.asarray(obs[k]).tobytes() for k in sorted(obs))
+    return np.asarray(obs).tobytes()
+
+
+def _steps(env: Any, actions: list[Any], seed: int | None, kill_at: int = -1) -> list[bytes]:
+    obs, _ = env.reset(seed=seed)
+    out = [_bytes(obs)]
+    for i, action in enumerate(actions):
+        if i == kill_at:
+            env._vec.workers[0].process.send_signal(signal.SIGKILL)
+            env._vec.workers[0].process.wait()
+        obs, reward, terminated, truncated, info = env.step(action)
+        info.pop("sim_restarts", None)
+        out.append(
+            _bytes(obs) + repr((reward, terminated, truncated, sorted(info.items()))).encode()
+        )
+        if terminated or truncated:
+            obs, _ = env.reset()
+            out.append(_bytes(obs))
+    return out
+
+
+def _actions(space: Any, n: int) -> list[Any]:
+    space.seed(7)
+    return [space.sample() for _ in range(n)]
+
+
+@pytest.mark.parametrize(
+    ("task", "steps"), [("AdaptiveCruiseControl-v0", 300), ("LaneKeepingPixels-v0", 150)]
+)
+def test_the_same_episodes_as_the_env_in_this_process(task: str, steps: int) -> None:
+    here = gym.make(f"sumo_rl_drive/{task}")
+    actions = _actions(here.action_space, steps)
+    try:
+        expected = _steps(here, actions, seed=3)
+    finally:
+        here.close()
+    remote = WorkerEnv(task)
+    try:
+        assert remote.observation_space == here.observation_space
+        assert _steps(remote, actions, seed=3) == expected
+        assert remote.spec is not None and remote.spec.id == f"sumo_rl_drive/{task}"
+        assert remote.get_wrapper_attr("TASK") == task
+    finally:
+        remote.close()
+
+
+def test_a_killed_worker_is_replaced_and_the_episode_goes_on_as_if_nothing_happened() -> None:
+    task = "AdaptiveCruiseControl-v0"
+    here = gym.make(f"sumo_rl_drive/{task}")
+    actions = _actions(here.action_space, 120)
+    try:
+        expected = _steps(here, actions, seed=11)
+    finally:
+        here.close()
+    remote = WorkerEnv(task)
+    try:
+        assert _steps(remote, actions, seed=11, kill_at=70) == expected
+        assert remote.restarts == 1
+    finally:
+        remote.close()
+
+
+def test_an_unseeded_first_reset_is_replayed_from_the_seed_it_was_given() -> None:
+    remote = WorkerEnv("AdaptiveCruiseControl-v0")
+    try:
+        actions = _actions(remote.action_space, 60)
+        undisturbed = _steps(remote, actions, seed=None)
+        first_seed = remote._journal[0][1][0]
+        assert isinstance(first_seed, int)
+        again = WorkerEnv("AdaptiveCruiseControl-v0")
+        try:
+            assert _steps(again, actions, seed=first_seed) == undisturbed
+        finally:
+            again.close()
+    finally:
+        remote.close()
+
+
+def test_errors_keep_their_type_and_leave_the_env_as_it_was() -> None:
+    remote = WorkerEnv("LaneKeeping-v0")
+    try:
+        remote.reset(seed=0)
+        with pytest.raises(InvalidActionError) as caught:
+            remote.step(np.array([np.nan], dtype=np.float32))
+        assert isinstance(caught.value, gym.error.InvalidAction)
+        obs, *_ = remote.step(np.array([0.1], dtype=np.float32))
+    finally:
+        remote.close()
+    here = gym.make("sumo_rl_drive/LaneKeeping-v0")
+    try:
+        here.reset(seed=0)
+        expected, *_ = here.step(np.array([0.1], dtype=np.float32))
+    finally:
+        here.close()
+    assert _bytes(obs) == _bytes(expected)
+
+
+def test_gymnasiums_env_checker_passes() -> None:
+    remote = WorkerEnv("CruiseControl-v0")
+    try:
+        check_env(remote, skip_render_check=True)
+    finally:
+        remote.close()
