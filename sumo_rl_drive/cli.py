@@ -60,18 +60,21 @@ def _cmd_isolation(args: argparse.Namespace) -> int:
 
     rows = bench_isolation(list(args.tasks), steps=args.steps, rounds=args.rounds)
     t = Table(
-        title=f"SUMO in a worker process against in this process (random actions, median of "
-        f"{args.rounds} interleaved rounds) [µs per step]"
+        title=f"SUMO in a worker process, and the whole env in one (WorkerEnv), against in this "
+        f"process (random actions, median of {args.rounds} interleaved rounds) [µs per step]"
     )
     for col in (
-        "task", "step", "step, worker", "×", "with resets", "with resets, worker", "×",
+        "task", "step", "SUMO in worker", "×", "env in worker", "×",
+        "with resets", "SUMO in worker", "×", "env in worker", "×",
     ):  # fmt: skip
         t.add_column(col, justify="right")
     for r in rows:
         t.add_row(
             r.task, f"{r.inprocess_step_us:.0f}", f"{r.process_step_us:.0f}",
-            f"{r.step_ratio:.2f}", f"{r.inprocess_loop_us:.0f}", f"{r.process_loop_us:.0f}",
-            f"{r.loop_ratio:.2f}",
+            f"{r.step_ratio:.2f}", f"{r.worker_env_step_us:.0f}",
+            f"{r.worker_env_step_ratio:.2f}", f"{r.inprocess_loop_us:.0f}",
+            f"{r.process_loop_us:.0f}", f"{r.loop_ratio:.2f}", f"{r.worker_env_loop_us:.0f}",
+            f"{r.worker_env_loop_ratio:.2f}",
         )  # fmt: skip
     console.print(t)
     results: dict[str, object] = {"isolation": [r.as_dict() for r in rows]}

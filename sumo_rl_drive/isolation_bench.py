@@ -1,9 +1,11 @@
 """What running SUMO in a worker process costs: each task in this process and in a worker.
 
-``sumo-rl-drive bench --isolation`` times every task with ``sim_isolation="inprocess"`` and
-``sim_isolation="process"`` in interleaved rounds (in-process, then worker, per task and
-round, so that a slow spell of the machine hits both alike), with the same seeded random
-actions, and reports the ratio worker / in-process of
+``sumo-rl-drive bench --isolation`` times every task with ``sim_isolation="inprocess"``, with
+``sim_isolation="process"`` (only SUMO in a worker) and as a
+:class:`~sumo_rl_drive.worker_env.WorkerEnv` (the whole env in a worker) in interleaved rounds
+(the three one after the other per task and round, so that a slow spell of the machine hits
+them alike), with the same seeded random actions, and reports the ratio worker / in-process
+of
 
 - the env step alone (resets timed apart) and
 - the whole loop, resets included (what a learner waits for per step),
@@ -21,6 +23,8 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 ISOLATIONS = ("inprocess", "process")
+MODES = (*ISOLATIONS, "worker env")
+"""SUMO here, SUMO in a worker, the whole env in a worker"""
 
 
 @dataclass(frozen=True)
@@ -33,6 +37,8 @@ class IsolationRow:
     process_step_us: float
     inprocess_loop_us: float  # steps and resets, per step
     process_loop_us: float
+    worker_env_step_us: float  # the whole env in a worker (WorkerEnv)
+    worker_env_loop_us: float
 
     @property
     def step_ratio(self) -> float:
@@ -42,10 +48,20 @@ class IsolationRow:
     def loop_ratio(self) -> float:
         return self.process_loop_us / self.inprocess_loop_us
 
+    @property
+    def worker_env_step_ratio(self) -> float:
+        return self.worker_env_step_us / self.inprocess_step_us
+
+    @property
+    def worker_env_loop_ratio(self) -> float:
+        return self.worker_env_loop_us / self.inprocess_loop_us
+
     def as_dict(self) -> dict[str, float | int | str]:
         d: dict[str, float | int | str] = dict(asdict(self))
         d["step_ratio"] = self.step_ratio
         d["loop_ratio"] = self.loop_ratio
+        d["worker_env_step_ratio"] = self.worker_env_step_ratio
+        d["worker_env_loop_ratio"] = self.worker_env_loop_ratio
         return d
 
 
@@ -56,7 +72,12 @@ def _time_env(task: str, isolation: str, steps: int, seed: int) -> tuple[float, 
 
     import sumo_rl_drive  # noqa: F401  (registers the envs)
 
-    env = gym.make(f"sumo_rl_drive/{task}", sim_isolation=isolation)
+    if isolation == "worker env":
+        from sumo_rl_drive.worker_env import WorkerEnv
+
+        env: Any = WorkerEnv(task)
+    else:
+        env = gym.make(f"sumo_rl_drive/{task}", sim_isolation=isolation)
     try:
         env.action_space.seed(seed)
         env.reset(seed=seed + 1)
@@ -80,13 +101,14 @@ def _time_env(task: str, isolation: str, steps: int, seed: int) -> tuple[float, 
 
 
 def bench_isolation(tasks: list[str], steps: int = 3000, rounds: int = 3) -> list[IsolationRow]:
-    """Time every task in this process and in a worker, ``rounds`` times interleaved."""
+    """Time every task in this process, with SUMO in a worker and as a WorkerEnv, ``rounds``
+    times interleaved."""
     if rounds < 1:
         raise ValueError(f"rounds must be >= 1, got {rounds}")
     samples: dict[tuple[str, str], list[tuple[float, float]]] = {}
     for r in range(rounds):
         for task in tasks:
-            for iso in ISOLATIONS:
+            for iso in MODES:
                 samples.setdefault((task, iso), []).append(_time_env(task, iso, steps, r))
     rows = []
     for task in tasks:
@@ -95,10 +117,11 @@ def bench_isolation(tasks: list[str], steps: int = 3000, rounds: int = 3) -> lis
                 statistics.median(s for s, _ in samples[task, iso]),
                 statistics.median(loop for _, loop in samples[task, iso]),
             )
-            for iso in ISOLATIONS
+            for iso in MODES
         }
         (step_in, loop_in), (step_w, loop_w) = med["inprocess"], med["process"]
-        rows.append(IsolationRow(task, steps, step_in, step_w, loop_in, loop_w))
+        step_e, loop_e = med["worker env"]
+        rows.append(IsolationRow(task, steps, step_in, step_w, loop_in, loop_w, step_e, loop_e))
     return rows
 
 
