@@ -68,8 +68,10 @@ def make_one(task: str, kwargs: dict[str, Any], monitor: bool) -> gym.Env[Any, A
     return env
 
 
-def _is_solo(task: str, kwargs: dict[str, Any]) -> bool:
-    env = gym.make(env_id(task), **kwargs)
+def is_solo(task: str, kwargs: dict[str, Any] | None = None) -> bool:
+    """Whether ``task``'s car has no SUMO twin (``TaskConfig.solo``: its env calls no SUMO in
+    ``step``); makes the env without starting SUMO."""
+    env = gym.make(env_id(task), **(kwargs or {}))
     try:
         config = getattr(env.unwrapped, "config", None)
         return bool(config is not None and config.solo)
@@ -112,7 +114,7 @@ def make_vec_env(
     if n_workers == 0 or n_envs == 1:
         fns = [lambda: make_one(task, env_kwargs, monitor) for _ in range(n_envs)]
         return DummyVecEnv(fns)
-    solo = _is_solo(task, env_kwargs)
+    solo = is_solo(task, env_kwargs)
     if n_workers is None:  # a twin task: one env per process
         here = int(local_block)
         n_workers = max(usable_cores() - here, 1) if solo else n_envs - here

@@ -123,3 +123,16 @@ def test_gymnasiums_env_checker_passes() -> None:
         check_env(remote, skip_render_check=True)
     finally:
         remote.close()
+
+
+def test_a_training_runs_eval_env_is_a_worker_env_only_for_a_task_with_a_twin() -> None:
+    from sumo_rl_drive.experiments.evaluation import make_eval_env
+
+    twin = make_eval_env("AdaptiveCruiseControl-v0", in_worker=None)
+    solo = make_eval_env("LaneKeeping-v0", in_worker=None)
+    try:
+        assert isinstance(twin, WorkerEnv)
+        assert not isinstance(solo, WorkerEnv)
+    finally:
+        twin.close()
+        solo.close()

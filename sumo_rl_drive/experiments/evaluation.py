@@ -139,11 +139,19 @@ def is_discrete_model(model: Any) -> bool:
 
 
 def make_eval_env(
-    task: str, action_type: str = "continuous", in_worker: bool = False, **kwargs: Any
+    task: str, action_type: str = "continuous", in_worker: bool | None = False, **kwargs: Any
 ) -> gym.Env[Any, Any]:
-    """The env an evaluation runs on: the task with the given action type; ``in_worker``: all
-    of it in a worker process (:class:`~sumo_rl_drive.worker_env.WorkerEnv`, what a training
-    run uses beside its training env, which holds this process's SUMO)."""
+    """The env an evaluation runs on: the task with the given action type.
+
+    ``in_worker``: True puts all of it in a worker process
+    (:class:`~sumo_rl_drive.worker_env.WorkerEnv`); None (what a training run uses beside its
+    training env, which holds this process's SUMO) does so for a task whose car has a SUMO
+    twin, and keeps the env here otherwise (its SUMO then in a worker, asked nothing per step).
+    """
+    if in_worker is None:
+        from sumo_rl_drive.vec_env import is_solo
+
+        in_worker = not is_solo(task, {"action_type": action_type, **kwargs})
     if in_worker:
         from sumo_rl_drive.worker_env import WorkerEnv
 

@@ -448,7 +448,7 @@ def _train(
         env, eval_env, evaluate = ma.train_and_eval_envs(spec, config.action_type, seeds)
     else:
         env = make_train_env(spec.task, config.action_type, spec.n_envs, spec.sim_isolation)
-        eval_env = make_eval_env(spec.task, config.action_type, in_worker=True)
+        eval_env = make_eval_env(spec.task, config.action_type, in_worker=None)
 
         def evaluate(m: Any) -> EvalResult:
             return evaluate_model(m, spec.task, seeds, env=eval_env)
