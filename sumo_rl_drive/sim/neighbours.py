@@ -158,17 +158,43 @@ def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbo
         flat.extend(r[p3])
         flat += (r[ang], r[ln], r[wd], r[sp])
     data = np.array(flat, dtype=float).reshape(-1, 7)
-    horizontal = np.hypot(data[:, 0] - ex, data[:, 1] - ey)
-    keep = same_level(data[:, 2] - ez, horizontal)
     kept: tuple[str, ...] = tuple(others)
     dropped: tuple[str, ...] = ()
+    if _surely_same_level(flat, ex, ey, ez):
+        return _neighbours(kept, data, rows, ty, dropped)
+    horizontal = np.hypot(data[:, 0] - ex, data[:, 1] - ey)
+    keep = same_level(data[:, 2] - ez, horizontal)
     if False in keep.tolist():  # (ndarray.all costs more for a few entries)
         kept = tuple(k for k, m in zip(others, keep, strict=True) if m)
         dropped = tuple(k for k, m in zip(others, keep, strict=True) if not m)
         data = data[keep]
         rows = [r for r, m in zip(rows, keep, strict=True) if m]
+    return _neighbours(kept, data, rows, ty, dropped)
+
+
+def _surely_same_level(flat: list[float], ex: float, ey: float, ez: float) -> bool:
+    """Whether every vehicle in ``flat`` (rows of 7: x, y, z, ...) passes :func:`same_level`
+    whatever its distance: its height within LEVEL_TOLERANCE of the ego's ``ez`` and no NaN
+    coordinate (the allowance LEVEL_TOLERANCE + MAX_GRADE * distance is then at least
+    LEVEL_TOLERANCE), so the distances need not be computed."""
+    if ex != ex or ey != ey:  # NaN
+        return False
+    for i in range(0, len(flat), 7):
+        x, y, z = flat[i], flat[i + 1], flat[i + 2]
+        if not abs(z - ez) < LEVEL_TOLERANCE or x != x or y != y:
+            return False
+    return True
+
+
+def _neighbours(
+    ids: tuple[str, ...],
+    data: NDArray[np.float64],
+    rows: list[dict[int, Any]],
+    ty: int,
+    other_level: tuple[str, ...],
+) -> Neighbours:
     return Neighbours(
-        ids=kept,
+        ids=ids,
         x=data[:, 0],
         y=data[:, 1],
         z=data[:, 2],
@@ -177,5 +203,5 @@ def _assemble(api: Any, vid: str, results: dict[str, dict[int, Any]]) -> Neighbo
         width=data[:, 5],
         speed=data[:, 6],
         types=tuple([r[ty] for r in rows]),
-        other_level=dropped,
+        other_level=other_level,
     )
