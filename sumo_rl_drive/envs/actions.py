@@ -89,9 +89,15 @@ class ActionSpec:
         if not self.discrete and (
             type(action) is np.ndarray and action.shape == (n,) and action.dtype.kind == "f"
         ):
-            values = action.tolist()  # the common case: a float array of the right shape
-            if all(-1.0 - 1e-6 <= v <= 1.0 + 1e-6 for v in values):  # False for NaN too
-                return [min(max(v, -1.0), 1.0) for v in values]
+            # the common case: a float array of the right shape, every value within [-1, 1]
+            # up to 1e-6 (False for NaN too), clamped to it
+            out = []
+            for v in action.tolist():
+                if not -1.0 - 1e-6 <= v <= 1.0 + 1e-6:
+                    break
+                out.append(-1.0 if v < -1.0 else (1.0 if v > 1.0 else v))
+            else:
+                return out
         ctx = f" for {where}" if where else ""
         if self.discrete:
             inc = self._rows[self._index(action, ctx)]

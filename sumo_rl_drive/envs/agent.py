@@ -298,9 +298,9 @@ class EgoAgent:
             "speed": s.speed_kmh,
             "target_speed": None if math.isnan(s.target_speed) else s.target_speed,
             "front_distance": s.front_distance,
-            "collision": s.collision.kind.value,
+            "collision": s.collision.kind._value_,  # (.value: a Python-level property)
             "collided_with": s.collision.other,
-            "lane_change": s.lane_change.value,
+            "lane_change": s.lane_change._value_,
             "off_road": s.off_road,
             "lane": s.lane,
             "instruction": s.instruction,

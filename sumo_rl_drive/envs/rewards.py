@@ -42,7 +42,7 @@ def _adaptive_combined(s: DrivingState) -> float:
 def _obstacle_avoidance(s: DrivingState) -> float:
     return r.obstacle_avoidance(
         s.speed_kmh, s.front_distance, s.offset, s.controls.steer, s.prev_controls.steer,
-        s.lane_change.value, s.max_offset, s.terminal,
+        s.lane_change._value_, s.max_offset, s.terminal,  # (.value: a Python-level property)
     )  # fmt: skip
 
 
