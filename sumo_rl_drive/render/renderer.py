@@ -327,6 +327,7 @@ class TopDownRenderer:
         self._size = (view.width, view.height)
         self._multi_level = self.geometry.has_raised
         self._ego_boxes: dict[tuple[float, float], NDArray[np.int32]] = {}
+        self._crop = np.empty((2, 3), dtype=np.float64)  # observation's warp matrix, per call
         self._backgrounds: dict[tuple[int, int], UInt8Array] = {}
         self._kind_rgb = (rgb.vehicle, rgb.obstacle, rgb.ego)
 
@@ -385,12 +386,9 @@ class TopDownRenderer:
         # raster pixel -> world -> observation pixel, folded into one matrix
         k = 1.0 / layer.pixels_per_metre
         x0, y0 = layer.x0, layer.y0
-        crop = np.array(
-            (
-                (a11 * k, -a12 * k, a11 * x0 + a12 * y0 + b1),
-                (a21 * k, -a22 * k, a21 * x0 + a22 * y0 + b2),
-            )
-        )
+        crop = self._crop  # (reused: filling six entries costs less than a new array)
+        crop[0, 0], crop[0, 1], crop[0, 2] = a11 * k, -a12 * k, a11 * x0 + a12 * y0 + b1
+        crop[1, 0], crop[1, 1], crop[1, 2] = a21 * k, -a22 * k, a21 * x0 + a22 * y0 + b2
         out = np.empty((1, h, w), dtype=np.uint8)
         img = out[0]
         cv2.warpAffine(
