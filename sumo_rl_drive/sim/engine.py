@@ -344,28 +344,28 @@ class SumoEngine(EgoTwins):
         api = self.api
         api.simulationStep()
         sim = api.simulation
+        now = sim.getTime()  # (the components' updates below leave it as it is)
         teleports = sim.getStartingTeleportNumber()
         raw = sim.getCollisions()
         collisions = tuple((c.collider, c.victim, c.type) for c in raw) if raw else ()
         arrived = tuple(sim.getArrivedIDList())
         traffic = self._traffic
         assert traffic is not None
-        traffic.after_step(arrived)
+        traffic.after_step(arrived, now)
         if self.front or self.obstacles:
-            controllers: list[FrontVehicle | Obstacles] = [
-                *self.front.values(),
-                *self.obstacles.values(),
-            ]
-            busy = [c for c in controllers if c.busy]
-            if busy:
+            fronts = [f for f in self.front.values() if f.busy]
+            obstacles = [o for o in self.obstacles.values() if o.busy]
+            if fronts or obstacles:
                 alive = set(api.vehicle.getIDList())  # one listing for every controller
-                for controller in busy:
-                    controller.after_step(alive)
+                for front in fronts:
+                    front.after_step(alive, now)
+                for obstacle in obstacles:
+                    obstacle.after_step(alive)
         c = self.counters
         c.steps += 1
         c.teleports += teleports
         c.collisions += len(collisions)
-        return StepReport(sim.getTime(), teleports, collisions, arrived)
+        return StepReport(now, teleports, collisions, arrived)
 
     def run(self, steps: int) -> EpisodeCounters:
         """Advance ``steps`` steps; returns the episode counters."""

@@ -63,18 +63,20 @@ class FrontVehicle:
         """Whether :meth:`after_step` has anything to do (a vehicle present or one may come)."""
         return self.present or self.config.appear_rate > 0.0
 
-    def after_step(self, alive: Collection[str] | None = None) -> None:
+    def after_step(self, alive: Collection[str] | None = None, now: float | None = None) -> None:
         """Per-step update: appear, change speed, leave.
 
         Args:
             alive: the ids of the vehicles in the simulation now (``vehicle.getIDList()``),
                 when the caller has them; read here otherwise.
+            now: the simulation time [s] (``simulation.getTime()``), likewise.
         """
         if not self.busy:
             return  # nothing can happen
         if alive is None:
             alive = set(self.api.vehicle.getIDList())
-        now = self.api.simulation.getTime()
+        if now is None:
+            now = self.api.simulation.getTime()
         if self.ego not in alive:
             self.remove()  # no ego, no front vehicle
             return

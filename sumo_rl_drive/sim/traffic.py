@@ -90,8 +90,9 @@ class BackgroundTraffic:
         return sorted(self.ids)
 
     # ------------------------------------------------------------------ per step
-    def after_step(self, arrived: tuple[str, ...]) -> None:
-        """Book-keeping after a simulation step: drop arrived vehicles, extend routes, top up."""
+    def after_step(self, arrived: tuple[str, ...], now: float | None = None) -> None:
+        """Book-keeping after a simulation step: drop arrived vehicles, extend routes, top up;
+        ``now``: the simulation time [s] when the caller has it (else read here)."""
         if not self.ids and self.config.empty:
             return  # no traffic, none to come
         for vid in arrived:
@@ -102,7 +103,9 @@ class BackgroundTraffic:
             return
         if self._step_length is None:
             self._step_length = self.api.simulation.getDeltaT()
-        step = round(self.api.simulation.getTime() / self._step_length)
+        if now is None:
+            now = self.api.simulation.getTime()
+        step = round(now / self._step_length)
         if step % 10 == 0:
             self._resync()
             self._extend_routes()
