@@ -31,6 +31,8 @@ PROBE = 16
 """a waiter that stopped spinning still spins every this many waits"""
 MIN_CPU_SHARE = 0.5
 """a spin in which this process ran less than this share of the wall time failed"""
+MAX_SPIN = 3e-3
+"""the longest a waiter spins, however long its recent waits were [s]"""
 
 
 def usable_cores() -> int:
@@ -42,18 +44,22 @@ def usable_cores() -> int:
 
 
 class Waiter:
-    """Waits for ``conn`` to become readable, polling for up to ``spin`` [s] first.
+    """Waits for ``conn`` to become readable, polling first for ``spin`` [s] or, when its
+    recent waits were longer (a slow env's step), for twice their average (up to
+    ``MAX_SPIN``).
 
     Args:
         conn: the connection to wait on.
-        spin: the spin budget [s]; 0 always blocks at once.
+        spin: the least spin budget [s]; 0 always blocks at once.
     """
 
     def __init__(self, conn: Connection, spin: float = DEFAULT_SPIN) -> None:
         self.conn = conn
         self.spin = max(float(spin), 0.0)
         self.misses = 0
-        """spins in a row that ran out"""
+        """spins in a row that failed"""
+        self.mean_wait = 0.0
+        """the recent waits' moving average [s] (each counted up to ``MAX_SPIN``)"""
         self._waits = 0
         # one poll object for the connection's lifetime: Connection.poll builds a selector
         # per call (~3 µs), a registered poll object answers in ~0.3 µs
@@ -67,7 +73,7 @@ class Waiter:
         poll = self._poller.poll
         self._waits += 1
         if self.spin > 0.0 and (self.misses < MISSES or self._waits % PROBE == 0):
-            end = start + self.spin
+            end = start + max(self.spin, min(2.0 * self.mean_wait, MAX_SPIN))
             clock = time.perf_counter
             cpu = time.thread_time()
             now = start
@@ -78,8 +84,15 @@ class Waiter:
                         self.misses = 0
                     else:  # descheduled while spinning: the cores are wanted elsewhere
                         self.misses += 1
+                    self._remember(wall)
                     return True
                 now = clock()
             self.misses += 1
         left = None if timeout is None else max(timeout - (time.perf_counter() - start), 0.0)
-        return bool(poll(None if left is None else int(left * 1000.0 + 0.999)))
+        ready = bool(poll(None if left is None else int(left * 1000.0 + 0.999)))
+        if self.spin > 0.0:
+            self._remember(time.perf_counter() - start)
+        return ready
+
+    def _remember(self, wall: float) -> None:
+        self.mean_wait += 0.125 * (min(wall, MAX_SPIN) - self.mean_wait)

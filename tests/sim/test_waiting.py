@@ -60,6 +60,39 @@ def test_spins_that_run_out_stop_the_spinning_and_a_caught_message_resets_the_co
     assert waiter.misses == 0
 
 
+def test_the_spin_grows_to_twice_the_recent_waits() -> None:
+    """Another process sends a message 1.5 ms after each answer: a 0.3 ms budget runs out at
+    first, then the budget follows the waits and the spins catch the messages."""
+    import subprocess
+    import sys
+
+    ours, theirs = _pair()
+    fd = theirs.fileno()
+    code = (
+        "import time\n"
+        "from multiprocessing.connection import Connection\n"
+        f"c = Connection({fd})\n"
+        "while c.recv_bytes() == b'go':\n"
+        "    end = time.perf_counter() + 0.0015\n"
+        "    while time.perf_counter() < end: pass\n"
+        "    c.send_bytes(b'x')\n"
+    )
+    sender = subprocess.Popen([sys.executable, "-c", code], pass_fds=(fd,))
+    try:
+        waiter = Waiter(ours, spin=0.0003)
+        caught = []
+        for _ in range(40):
+            ours.send_bytes(b"go")
+            assert waiter.wait(timeout=5.0)
+            assert ours.recv_bytes() == b"x"
+            caught.append(waiter.misses == 0)
+        assert waiter.mean_wait > 0.001
+        assert sum(caught[-10:]) >= 7  # (a few may fail when the machine is busy)
+    finally:
+        ours.send_bytes(b"stop")
+        sender.wait(timeout=10)
+
+
 def test_a_closed_other_end_wakes_the_waiter() -> None:
     ours, theirs = _pair()
     theirs.close()
