@@ -3,6 +3,7 @@ drivable road, and SUMO's own collision report as a second source."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from enum import Enum
 
@@ -72,6 +73,26 @@ def neighbour_boxes(n: Neighbours) -> tuple[np.ndarray, np.ndarray]:
     return centres, yaw
 
 
+NEAR_MARGIN = 0.01
+"""How much wider than :func:`overlaps_any`'s first test :func:`_any_near` draws its circles
+[m]: far more than the rounding of either, so it never calls apart what that test calls near."""
+
+
+def _any_near(ego: Box2D, centres: np.ndarray, lengths: np.ndarray, widths: np.ndarray) -> bool:
+    """Whether any of the boxes (centres (N, 2), lengths, widths (N,) [m]) comes near ``ego``:
+    :func:`overlaps_any`'s circumscribed-circle test on plain floats (cheaper for a few boxes),
+    widened by NEAR_MARGIN; False means no box overlaps."""
+    reach_ego = math.hypot(0.5 * ego.length, 0.5 * ego.width) + NEAR_MARGIN
+    ex, ey = ego.x, ego.y
+    rows = zip(centres.tolist(), lengths.tolist(), widths.tolist(), strict=True)
+    for (cx, cy), length, width in rows:
+        reach = reach_ego + math.hypot(0.5 * length, 0.5 * width)
+        dx, dy = cx - ex, cy - ey
+        if dx * dx + dy * dy <= reach * reach:
+            return True
+    return False
+
+
 def check_collision(
     ego: Box2D,
     neighbours: Neighbours,
@@ -90,7 +111,11 @@ def check_collision(
     """
     if len(neighbours):
         centres, yaws = boxes if boxes is not None else neighbour_boxes(neighbours)
-        hit = overlaps_any(ego, centres, yaws, neighbours.length, neighbours.width).tolist()
+        hit = (
+            overlaps_any(ego, centres, yaws, neighbours.length, neighbours.width).tolist()
+            if _any_near(ego, centres, neighbours.length, neighbours.width)
+            else ()  # all apart: overlaps_any would find no overlap
+        )
         if True in hit:
             i = hit.index(True)  # the first overlap
             return Collision(_kind_of(neighbours.types[i]), neighbours.ids[i], "boxes")

@@ -1,4 +1,4 @@
-"""The neighbours' level shortcut: whenever it says "all on the ego's level", same_level agrees."""
+"""Shortcuts on plain floats for a few neighbours: they never change what the numpy tests say."""
 
 from __future__ import annotations
 
@@ -31,3 +31,25 @@ def test_the_shortcut_never_keeps_what_same_level_drops() -> None:
             taken += 1
             assert exact, (flat, ex, ey, ez)
     assert taken > 500  # the shortcut is the common case
+
+
+def test_the_near_test_never_calls_apart_what_overlaps_any_calls_near() -> None:
+    from sumo_rl_drive.vehicle.collision import _any_near
+    from sumo_rl_drive.vehicle.geometry import Box2D, overlaps_any
+
+    rng = np.random.default_rng(1)
+    apart = 0
+    for _ in range(5000):
+        ego = Box2D(*rng.uniform(-5.0, 5.0, 2), rng.uniform(-math.pi, math.pi), 4.72, 1.85)
+        n = int(rng.integers(1, 5))
+        # centres around the circumscribed-circle distance, some exactly on it
+        reach = math.hypot(2.36, 0.925) + math.hypot(2.5, 0.9)
+        r = reach + rng.choice([-0.5, 0.0, 1e-12, 0.005, 0.02, 3.0], n)
+        a = rng.uniform(-math.pi, math.pi, n)
+        centres = np.stack([ego.x + r * np.cos(a), ego.y + r * np.sin(a)], axis=1)
+        lengths, widths = np.full(n, 5.0), np.full(n, 1.8)
+        hit = overlaps_any(ego, centres, rng.uniform(-3, 3, n), lengths, widths)
+        if not _any_near(ego, centres, lengths, widths):
+            apart += 1
+            assert not hit.any()
+    assert apart > 300
