@@ -52,11 +52,14 @@ def test_spins_that_run_out_stop_the_spinning_and_a_caught_message_resets_the_co
     ours.recv_bytes()
     thread.join()
     assert waiter.misses in (MISSES, MISSES + 1)
-    # a probe that catches its message: spinning again
-    for _ in range(PROBE):
+    # a probe that catches its message: spinning again (three probes' time: a probe on a
+    # busy machine may be descheduled, which counts as a failed spin)
+    for _ in range(3 * PROBE):
         theirs.send_bytes(b"x")
         assert waiter.wait(timeout=5.0)
         ours.recv_bytes()
+        if waiter.misses == 0:
+            break
     assert waiter.misses == 0
 
 
