@@ -276,6 +276,37 @@ def _transform_all(items: list[FloatArray], m: NDArray[np.float64]) -> list[NDAr
     return np.split(fixed, ends) if len(items) > 1 else [fixed]
 
 
+OUTSIDE_MARGIN = 2.0
+""":func:`_all_outside` calls a box outside only this far beyond the image edge [px]: far more
+than the rounding of its corner pixels."""
+
+
+def _all_outside(
+    data: FloatArray,
+    a11: float,
+    a12: float,
+    b1: float,
+    a21: float,
+    a22: float,
+    b2: float,
+    ppm: float,
+    width: int,
+    height: int,
+) -> bool:
+    """Whether every box of ``data`` (N, >= 5: x, y, yaw, length, width [m]) lies beyond the
+    edge of a ``width`` x ``height`` px image by more than OUTSIDE_MARGIN, judged from its
+    centre's pixel through ``[col, row] = A [x, y] + b`` (A: a rotation scaled by ``ppm``
+    [px/m]) and its half diagonal: such boxes leave no pixel. Plain floats (a few boxes)."""
+    left, top = -0.5 - OUTSIDE_MARGIN, -0.5 - OUTSIDE_MARGIN
+    right, bottom = width - 0.5 + OUTSIDE_MARGIN, height - 0.5 + OUTSIDE_MARGIN
+    for x, y, _, length, box_width, *_rest in data.tolist():
+        col, row = a11 * x + a12 * y + b1, a21 * x + a22 * y + b2
+        r = 0.5 * ppm * math.hypot(length, box_width)
+        if not (col + r < left or col - r > right or row + r < top or row - r > bottom):
+            return False  # (NaN too: not surely outside)
+    return True
+
+
 def _visible(corners: FloatArray, width: int, height: int, scale: float) -> NDArray[np.bool_]:
     """Which boxes (corners (N, 4, 2) in pixels times ``scale``) reach into a ``width`` x
     ``height`` px image (which spans -0.5 to width - 0.5, -0.5 to height - 0.5)."""
@@ -401,6 +432,8 @@ class TopDownRenderer:
             borderValue=self.gray.off_road,
         )
         v = _as_vehicles(vehicles)
+        if v is not None and _all_outside(v.data, a11, a12, b1, a21, a22, b2, p, w, h):
+            v = None  # (drawn, they would leave no pixel: OpenCV clips them)
         if v is not None:
             corners = _corners_px(v.data, a11, a12, b1, a21, a22, b2, _ONE)
             fixed = np.rint(corners).astype(np.int32)

@@ -31,6 +31,7 @@ __all__ = [
 FloatOrArray = TypeVar("FloatOrArray", float, NDArray[np.float64])
 
 _TWO_PI = 2.0 * math.pi
+_FEW = 8  # up to this many angles are converted on plain floats
 
 
 @dataclass(frozen=True, slots=True)
@@ -242,6 +243,14 @@ def yaw_from_sumo_angle(angle: FloatOrArray) -> FloatOrArray:
     """Yaw [rad, CCW from +x, in [−π, π)] from a SUMO angle [deg, 0 = north, clockwise]."""
     if isinstance(angle, float | int):
         return wrap_angle(math.radians(90.0 - angle))
+    if (
+        type(angle) is np.ndarray
+        and angle.dtype == np.float64
+        and angle.ndim == 1
+        and len(angle) <= _FEW
+    ):
+        # the same arithmetic on plain floats (cheaper for a few angles; the same values)
+        return np.array([wrap_angle(math.radians(90.0 - a)) for a in angle.tolist()])
     return np.mod(np.radians(90.0 - angle) + math.pi, _TWO_PI) - math.pi
 
 

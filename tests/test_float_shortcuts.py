@@ -1,4 +1,4 @@
-"""Shortcuts on plain floats for a few neighbours: they never change what the numpy tests say."""
+"""Shortcuts on plain floats for a few boxes or angles: the results of the numpy code."""
 
 from __future__ import annotations
 
@@ -53,3 +53,46 @@ def test_the_near_test_never_calls_apart_what_overlaps_any_calls_near() -> None:
             apart += 1
             assert not hit.any()
     assert apart > 300
+
+
+def test_a_few_sumo_angles_give_the_yaws_of_the_array_formula_bit_for_bit() -> None:
+    from sumo_rl_drive.vehicle.geometry import _TWO_PI, yaw_from_sumo_angle
+
+    rng = np.random.default_rng(2)
+    specials = [0.0, -0.0, 90.0, 180.0, 270.0, 360.0, -90.0, 450.0, 1e-300, math.nan, math.inf]
+    for _ in range(3000):
+        angles = rng.uniform(-720.0, 720.0, int(rng.integers(1, 9)))
+        if rng.random() < 0.3:
+            angles[0] = rng.choice(specials)
+        got = yaw_from_sumo_angle(angles)
+        want = np.mod(np.radians(90.0 - angles) + math.pi, _TWO_PI) - math.pi
+        assert got.dtype == np.float64 and got.shape == want.shape
+        assert got.tobytes() == want.tobytes(), angles
+
+
+def test_boxes_called_outside_leave_no_pixel() -> None:
+    import cv2
+
+    from sumo_rl_drive.render.renderer import _ONE, SHIFT, _all_outside, _corners_px
+
+    rng = np.random.default_rng(3)
+    w, h, ppm = 84, 84, 1.4
+    outside = 0
+    for _ in range(3000):
+        yaw = rng.uniform(-math.pi, math.pi)
+        c, s = math.cos(yaw), math.sin(yaw)
+        a11, a12, a21, a22 = ppm * s, -ppm * c, -ppm * c, -ppm * s
+        b1, b2 = rng.uniform(-100, 180, 2)
+        n = int(rng.integers(1, 4))
+        data = np.zeros((n, 7))
+        data[:, 0:2] = rng.uniform(-80.0, 80.0, (n, 2))
+        data[:, 2] = rng.uniform(-math.pi, math.pi, n)
+        data[:, 3], data[:, 4] = rng.uniform(2.0, 12.0, n), rng.uniform(1.0, 3.0, n)
+        if _all_outside(data, a11, a12, b1, a21, a22, b2, ppm, w, h):
+            outside += 1
+            img = np.zeros((h, w), dtype=np.uint8)
+            fixed = np.rint(_corners_px(data, a11, a12, b1, a21, a22, b2, _ONE)).astype(np.int32)
+            for poly in fixed:
+                cv2.fillConvexPoly(img, poly, 255, cv2.LINE_8, SHIFT)
+            assert not img.any()
+    assert outside > 300
