@@ -46,19 +46,25 @@ def _actions(space: Any, n: int) -> list[Any]:
     return [space.sample() for _ in range(n)]
 
 
+def _here(task: str, n: int, seed: int) -> tuple[Any, list[Any], list[bytes]]:
+    """The task's env in this process: its observation space, ``n`` seeded actions and what
+    they give from ``reset(seed=seed)``."""
+    here = gym.make(f"sumo_rl_drive/{task}")
+    actions = _actions(here.action_space, n)
+    try:
+        return here.observation_space, actions, _steps(here, actions, seed=seed)
+    finally:
+        here.close()
+
+
 @pytest.mark.parametrize(
     ("task", "steps"), [("AdaptiveCruiseControl-v0", 300), ("LaneKeepingPixels-v0", 150)]
 )
 def test_the_same_episodes_as_the_env_in_this_process(task: str, steps: int) -> None:
-    here = gym.make(f"sumo_rl_drive/{task}")
-    actions = _actions(here.action_space, steps)
-    try:
-        expected = _steps(here, actions, seed=3)
-    finally:
-        here.close()
+    space, actions, expected = _here(task, steps, seed=3)
     remote = WorkerEnv(task)
     try:
-        assert remote.observation_space == here.observation_space
+        assert remote.observation_space == space
         assert _steps(remote, actions, seed=3) == expected
         assert remote.spec is not None and remote.spec.id == f"sumo_rl_drive/{task}"
         assert remote.get_wrapper_attr("TASK") == task
@@ -68,12 +74,7 @@ def test_the_same_episodes_as_the_env_in_this_process(task: str, steps: int) -> 
 
 def test_a_killed_worker_is_replaced_and_the_episode_goes_on_as_if_nothing_happened() -> None:
     task = "AdaptiveCruiseControl-v0"
-    here = gym.make(f"sumo_rl_drive/{task}")
-    actions = _actions(here.action_space, 120)
-    try:
-        expected = _steps(here, actions, seed=11)
-    finally:
-        here.close()
+    _, actions, expected = _here(task, 120, seed=11)
     remote = WorkerEnv(task)
     try:
         assert _steps(remote, actions, seed=11, kill_at=70) == expected

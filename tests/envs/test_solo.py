@@ -84,19 +84,18 @@ def test_routes_are_asked_once_per_pair_and_a_refusal_is_kept() -> None:
 
         solo.engine = Counting()  # type: ignore[assignment]
         pairs = [(a, b) for a in edges[:3] for b in edges[-3:]]
-        first = []
-        for a, b in pairs:
-            try:
-                first.append(solo.route(a, b))
-            except RouteNotFoundError as exc:
-                first.append(exc)
-        again = []
-        for a, b in pairs:
-            try:
-                again.append(solo.route(a, b))
-            except RouteNotFoundError as exc:
-                again.append(exc)
-        assert again == first  # the same routes, the same refusals
+
+        def ask_all() -> list[Any]:
+            out: list[Any] = []
+            for a, b in pairs:
+                try:
+                    out.append(solo.route(a, b))
+                except RouteNotFoundError as exc:
+                    out.append(exc)
+            return out
+
+        first = ask_all()
+        assert ask_all() == first  # the same routes, the same refusals
         assert set(asked.values()) == {1}
         assert len(asked) == len(pairs)
         for _ in range(2):
