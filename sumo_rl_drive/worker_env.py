@@ -21,6 +21,7 @@ from typing import Any, SupportsFloat
 
 import gymnasium as gym
 
+from sumo_rl_drive.envs.errors import ResetNeededError
 from sumo_rl_drive.sim.recovery import same_result
 from sumo_rl_drive.vec_env import BatchedVecEnv, VecWorkerLostError
 
@@ -95,6 +96,8 @@ class WorkerEnv(gym.Env[Any, Any]):
 
     # ------------------------------------------------------------------ the worker
     def _request(self, name: str, args: tuple[Any, ...], journal: bool = True) -> Any:
+        if self._vec is None:
+            raise ResetNeededError(f"{self.task}: the env is closed; make a new one")
         for _ in range(self.max_restarts + 1):
             worker = self._vec.workers[0]
             try:

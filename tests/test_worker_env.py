@@ -13,7 +13,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import sumo_rl_drive  # noqa: F401  (registers the envs)
-from sumo_rl_drive.envs.errors import InvalidActionError
+from sumo_rl_drive.envs.errors import InvalidActionError, ResetNeededError
 from sumo_rl_drive.worker_env import WorkerEnv
 
 
@@ -118,12 +118,17 @@ def test_errors_keep_their_type_and_leave_the_env_as_it_was() -> None:
     assert _bytes(obs) == _bytes(expected)
 
 
-def test_gymnasiums_env_checker_passes() -> None:
+def test_gymnasiums_env_checker_passes_and_a_closed_env_says_so() -> None:
     remote = WorkerEnv("CruiseControl-v0")
     try:
         check_env(remote, skip_render_check=True)
     finally:
         remote.close()
+    remote.close()  # twice is fine
+    with pytest.raises(ResetNeededError, match="closed"):
+        remote.step(remote.action_space.sample())
+    with pytest.raises(gym.error.ResetNeeded):
+        remote.reset(seed=0)
 
 
 def test_a_training_runs_eval_env_is_a_worker_env_only_for_a_task_with_a_twin() -> None:
