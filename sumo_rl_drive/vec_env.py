@@ -41,7 +41,7 @@ from stable_baselines3.common.vec_env.util import obs_space_info
 
 from sumo_rl_drive.errors import ConfigError, SumoRlDriveError
 from sumo_rl_drive.sim.waiting import DEFAULT_SPIN, Waiter, usable_cores
-from sumo_rl_drive.vec_worker import STEP, Block
+from sumo_rl_drive.vec_worker import STEP, Block, Control
 
 
 class VecWorkerError(SumoRlDriveError, RuntimeError):
@@ -111,15 +111,13 @@ def make_vec_env(
         raise ConfigError(f"n_workers must be >= 0, got {n_workers}")
     if spin is not None and not spin >= 0.0:
         raise ConfigError(f"spin must be >= 0 [s], got {spin}")
-    if n_workers == 0 or n_envs == 1:
-        fns = [lambda: make_one(task, env_kwargs, monitor) for _ in range(n_envs)]
-        return DummyVecEnv(fns)
-    solo = is_solo(task, env_kwargs)
-    if n_workers is None:  # a twin task: one env per process
-        here = int(local_block)
+    here = int(local_block)
+    if n_envs > 1 and n_workers is None:  # per core but this one; a twin task: per env
+        solo = is_solo(task, env_kwargs)  # (makes an env: only when the default needs it)
         n_workers = max(usable_cores() - here, 1) if solo else n_envs - here
-    n_workers = min(n_workers, n_envs - int(local_block))
-    if n_workers == 0:
+    if n_envs > 1 and n_workers:
+        n_workers = min(n_workers, n_envs - here)
+    if n_envs == 1 or not n_workers:
         fns = [lambda: make_one(task, env_kwargs, monitor) for _ in range(n_envs)]
         return DummyVecEnv(fns)
     return BatchedVecEnv(task, n_envs, n_workers, env_kwargs, monitor, local_block, spin)
@@ -269,6 +267,7 @@ class BatchedVecEnv(VecEnv):
                 self.workers.append(_Worker({**spec, "indices": block}))
             if self.local_indices:  # made while the workers start
                 self.local = Block({**spec, "indices": self.local_indices}, self._buffers)
+                self._local_control = Control(self._control, self.local_indices)
             for w in self.workers:
                 w.receive()  # ready
         except BaseException:
@@ -316,11 +315,8 @@ class BatchedVecEnv(VecEnv):
         answers = []
         if self.local is not None:
             mine = self.local_indices
-            rows = slice(mine[0], mine[-1] + 1)
-            r, d, i, resets = self.local.step(self._actions[rows])
-            rewards[rows] = r
-            dones[rows] = d
-            answers.append((mine, (i, resets)))
+            rows = self._actions[mine[0] : mine[-1] + 1]
+            answers.append((mine, self._local_control.step(self.local, rows)))
         for w, block in zip(self.workers, self.blocks, strict=True):
             answers.append((block, w.receive()))
         for block, (i, resets) in answers:

@@ -139,8 +139,9 @@ STEP = b"s"
 """the step command: the actions are in shared memory (a pickle never is this one byte)"""
 
 
-class _Control:
-    """The vector env's shared actions, rewards and dones, this block's rows."""
+class Control:
+    """The vector env's shared actions, rewards and dones, this block's rows (a worker's block
+    and the one the vector env's own process steps)."""
 
     def __init__(self, buffers: dict[Any, np.ndarray], indices: list[int]) -> None:
         rows = slice(indices[0], indices[-1] + 1)
@@ -166,7 +167,7 @@ def serve(conn: Connection) -> None:
         memory, buffers = _attach(spec["layout"])
         more, control_buffers = _attach(spec["control"])
         memory += more
-        control = _Control(control_buffers, spec["indices"])
+        control = Control(control_buffers, spec["indices"])
         block = Block(spec, buffers)
     except BaseException as exc:
         conn.send_bytes(_error(exc))
