@@ -80,7 +80,7 @@ class Waiter:
             while now < end:
                 if poll(0):
                     wall = clock() - start
-                    # (below 50 µs the CPU clock's steps are too coarse to tell)
+                    # (a catch within 50 µs says nothing about sharing the core)
                     if wall < 50e-6 or time.thread_time() - cpu >= MIN_CPU_SHARE * wall:
                         self.misses = 0
                     else:  # descheduled while spinning: the cores are wanted elsewhere
