@@ -1,5 +1,5 @@
 # The image that runs experiments: Debian bookworm, Python 3.11, the package (non-editable) with
-# its dependencies under constraints.txt, torch's CPU build, numba's kernels compiled in.
+# its dependencies at requirements.lock's versions, torch's CPU build, numba's kernels compiled in.
 # (libsumo and eclipse-sumo each vendor the same 230 MB of libraries: hard links keep one copy.)
 #
 #   make docker                                   # docker/build.sh: base image, CA, wheels
@@ -49,7 +49,7 @@ ENV PATH=/opt/venv/bin:$PATH
 FROM python AS wheel
 ARG PIP_OFFLINE=0
 WORKDIR /src
-COPY pyproject.toml README.md constraints.txt ./
+COPY pyproject.toml README.md requirements.lock ./
 COPY sumo_rl_drive sumo_rl_drive
 COPY scenarios scenarios
 COPY networks networks
@@ -58,31 +58,39 @@ RUN --mount=type=secret,id=pip_cert \
     --mount=type=bind,source=docker/wheels,target=/wheels \
     if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
     && if [ "$PIP_OFFLINE" = 1 ]; then export PIP_NO_INDEX=1 PIP_FIND_LINKS=/wheels; fi \
-    && pip wheel --no-deps -w /dist .
+    && pip install -c requirements.lock pip setuptools \
+    && pip wheel --no-deps --no-build-isolation -w /dist .
 
 FROM python AS runtime
 ARG TORCH_VARIANT=cpu
 ARG TORCH_INDEX=
 ARG PIP_OFFLINE=0
 ARG EXTRAS=plots
-COPY constraints.txt /opt/sumo-rl-drive/constraints.txt
-# torch first, alone: the CPU build from the wheel folder or TORCH_INDEX; the cuda variant takes
-# the default index's build (with its CUDA libraries). Then the package and everything else.
+COPY requirements.lock /opt/sumo-rl-drive/requirements.lock
+# pip and setuptools at the lock's versions, then torch alone: the CPU build from the wheel folder
+# or TORCH_INDEX; the cuda variant takes the default index's build of the same version (with its
+# CUDA libraries: the lock without its torch line). Then the package and everything else, each at
+# the lock's version.
 RUN --mount=type=secret,id=pip_cert \
     --mount=type=bind,source=docker/wheels,target=/wheels \
     --mount=type=bind,from=wheel,source=/dist,target=/dist \
     set -e; \
     if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi; \
-    set -- -c /opt/sumo-rl-drive/constraints.txt --find-links /wheels; \
+    lock=/opt/sumo-rl-drive/requirements.lock; \
+    torch_version=$(sed -n 's/^torch==\([^+ ]*\).*/\1/p' "$lock"); \
+    set -- --find-links /wheels; \
     if [ "$PIP_OFFLINE" = 1 ]; then set -- "$@" --no-index; fi; \
     if [ -n "$TORCH_INDEX" ]; then set -- "$@" --extra-index-url "$TORCH_INDEX"; fi; \
+    pip install "$@" -c "$lock" pip setuptools; \
     case "$TORCH_VARIANT" in \
-      cpu) pip install "$@" torch \
+      cpu) pip install "$@" -c "$lock" torch \
            && python -c 'import torch, sys; sys.exit(torch.version.cuda is not None)' \
            || { echo "error: no CPU build of torch (docker/wheels/ or TORCH_INDEX)" >&2; exit 1; } ;; \
-      cuda) pip install -c /opt/sumo-rl-drive/constraints.txt ${TORCH_INDEX:+--index-url "$TORCH_INDEX"} torch ;; \
+      cuda) grep -v '^torch==' "$lock" > /tmp/lock.txt && lock=/tmp/lock.txt \
+           && pip install ${TORCH_INDEX:+--index-url "$TORCH_INDEX"} "torch==$torch_version" ;; \
       *) echo "error: TORCH_VARIANT must be cpu or cuda, got $TORCH_VARIANT" >&2; exit 1 ;; \
     esac; \
+    set -- "$@" -c "$lock"; \
     wheel=$(ls /dist/sumo_rl_drive-*.whl); \
     pip install "$@" "$wheel${EXTRAS:+[$EXTRAS]}"; \
     pip check; \

@@ -4,21 +4,32 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.setup-stamp
-# dev: tests and linters; video: mp4 recording; plots: reports (rliable); scale: studies on Ray;
-# zoo: rl-zoo3 and Optuna (sumo-rl-drive zoo)
-EXTRAS ?= dev,video,plots,scale,zoo
+# Every package the venv holds, pip and setuptools included, at the version requirements.lock
+# names: the package's dependencies and all its extras (dev, video, plots, peers, scale, zoo).
+LOCK := requirements.lock
+PIP_COMPILE_FLAGS := --all-extras --allow-unsafe --strip-extras --no-emit-index-url \
+	--no-emit-find-links --no-emit-trusted-host -c constraints.txt
 
-.PHONY: setup test train lint format bench networks overviews clean docker docker-smoke
+.PHONY: setup lock test train lint format bench networks overviews clean docker docker-smoke
 
 setup: $(STAMP)
 
-# Re-run the install only when the project's requirements change.
-$(STAMP): pyproject.toml constraints.txt
+# Re-run the install only when the lock or the project's metadata change. pip-sync removes what
+# the lock does not hold (a venv made before the lock changed); the package itself goes in last,
+# editable, built with the lock's setuptools (no build isolation: nothing outside the lock).
+$(STAMP): pyproject.toml $(LOCK)
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found (Python 3.11 is required)"; exit 1; }
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PIP) install --quiet --upgrade pip
-	$(PIP) install --quiet -c constraints.txt -e ".[$(EXTRAS)]"
+	$(PIP) install --quiet -r $(LOCK)
+	$(VENV)/bin/pip-sync --quiet $(LOCK)
+	$(PIP) install --quiet --no-deps --no-build-isolation -e .
 	touch $(STAMP)
+
+# Regenerate the lock from pyproject.toml's ranges and constraints.txt's pins (pip-compile keeps
+# every pin it can; LOCK_ARGS="--upgrade-package NAME" moves one, "--upgrade" all of them).
+lock: setup
+	CUSTOM_COMPILE_COMMAND="make lock" $(VENV)/bin/pip-compile --quiet $(PIP_COMPILE_FLAGS) \
+		$(LOCK_ARGS) -o $(LOCK) pyproject.toml
 
 test: setup
 	$(PY) -m pytest -m "not slow" $(PYTEST_ARGS)

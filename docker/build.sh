@@ -69,11 +69,11 @@ fi
 
 # --- the wheel folder -------------------------------------------------------------------------
 mkdir -p docker/wheels
-torch_version=$(sed -n 's/^torch==\([^ ]*\).*/\1/p' constraints.txt)
+torch_version=$(sed -n 's/^torch==\([^+ ]*\).*/\1/p' requirements.lock)
 if [ "$PIP_OFFLINE" = 1 ]; then
     echo "downloading every dependency into docker/wheels/ (offline build)"
-    "$PYTHON" -m pip download --quiet -c constraints.txt -d docker/wheels \
-        ".${EXTRAS:+[$EXTRAS]}" "setuptools>=77" "torch==$torch_version"
+    "$PYTHON" -m pip download --quiet -c requirements.lock -d docker/wheels \
+        ".${EXTRAS:+[$EXTRAS]}" pip setuptools torch
     rm -f docker/wheels/sumo_rl_drive-*
 elif [ "$TORCH_VARIANT" = cpu ] && [ -z "$TORCH_INDEX" ]; then
     links=$("$PYTHON" -m pip config list 2>/dev/null | sed -n "s/^[^=]*\.find-links='\(.*\)'$/\1/p")

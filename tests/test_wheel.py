@@ -1,6 +1,7 @@
 """The package as a user installs it: the wheel, built from a copy of this checkout (its tracked
 and untracked-but-not-ignored files, as a clone or the Docker build context has them), installed
-with its dependencies under ``constraints.txt`` into a fresh venv, and used from an unrelated
+with its dependencies under ``requirements.lock`` into a fresh venv (which then holds nothing
+the lock does not pin), and used from an unrelated
 folder: every task (the multi-agent ones too) made and stepped, a short training run, a bundled
 study listed, ``sumo-rl-drive --help``. The wheel carries exactly the top-level ``scenarios/``,
 ``networks/`` and ``train/`` files (one source of truth; the test fails when they drift apart).
@@ -11,6 +12,8 @@ dependencies; bytecode is not compiled); it reads them wherever ``make setup`` r
 
 from __future__ import annotations
 
+import importlib.metadata
+import json
 import os
 import shutil
 import subprocess
@@ -20,6 +23,8 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from packaging.utils import canonicalize_name
+from test_lock import PROJECT, locked_versions
 
 from sumo_rl_drive.resources import DATA_FOLDERS
 
@@ -60,12 +65,14 @@ def _clean_env() -> dict[str, str]:
 
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The wheel built from a copy of the checkout (pip, isolated build, no dependencies)."""
+    """The wheel built from a copy of the checkout by pip with this venv's setuptools (the
+    lock's: no build isolation, which would take whatever setuptools is newest)."""
     src = tmp_path_factory.mktemp("source")
     _copy_checkout(src)
     dist = tmp_path_factory.mktemp("dist")
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "-w", str(dist), str(src)],
+        [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
+         "-w", str(dist), str(src)],
         check=True, env=_clean_env(), cwd=dist,
     )  # fmt: skip
     (found,) = dist.glob("sumo_rl_drive-*.whl")
@@ -78,17 +85,32 @@ def venv(wheel: Path, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path
     root = tmp_path_factory.mktemp("venv")
     subprocess.run([sys.executable, "-m", "venv", str(root)], check=True)
     py = root / "bin" / "python"
-    subprocess.run(
-        [str(py), "-m", "pip", "install", "--quiet", "--no-compile",
-         "-c", str(REPO / "constraints.txt"), str(wheel)],
-        check=True, env=_clean_env(), cwd=root,
-    )  # fmt: skip
+    lock = str(REPO / "requirements.lock")
+    for what in (["pip", "setuptools"], [str(wheel)]):  # the venv's own pip first, as Docker does
+        subprocess.run(
+            [str(py), "-m", "pip", "install", "--quiet", "--no-compile", "-c", lock, *what],
+            check=True, env=_clean_env(), cwd=root,
+        )  # fmt: skip
     yield root
     # removing 2.3 GB of small files takes a minute on a busy disk: let it run on its own
     subprocess.Popen(
         ["rm", "-rf", str(root)],
         start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
     )  # fmt: skip
+
+
+def test_the_installed_wheel_holds_only_locked_versions(venv: Path) -> None:
+    """Every distribution the wheel's install brought is the lock's, at the lock's version."""
+    listed = subprocess.run(
+        [str(venv / "bin" / "python"), "-m", "pip", "list", "--format=json"],
+        check=True, capture_output=True, text=True, env=_clean_env(),
+    ).stdout  # fmt: skip
+    pins = locked_versions()
+    have = {canonicalize_name(d["name"]): d["version"] for d in json.loads(listed)}
+    assert have.pop(PROJECT) == importlib.metadata.version(PROJECT)
+    off = sorted(f"{n}=={v} (locked: {pins.get(n)})" for n, v in have.items() if pins.get(n) != v)
+    assert off == [], "the wheel's install took versions the lock does not name"
+    assert {"torch", "libsumo", "stable-baselines3"} <= set(have)
 
 
 def test_wheel_carries_exactly_the_top_level_data(wheel: Path) -> None:

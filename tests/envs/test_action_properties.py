@@ -64,7 +64,8 @@ def valid_discrete(action: object, size: int) -> bool:
 ODD_VALUES = st.sampled_from(
     ["0.5", "", None, b"1", 0.5 + 0j, True, False, np.bool_(True), {"a": 1}, object(), ...]
 )
-EDGE_FLOATS = st.sampled_from([math.nan, math.inf, -math.inf, 1.0 + 1e-3, -1.0, 1.0, 0.0, 2.0])
+EDGE_VALUES = (math.nan, math.inf, -math.inf, 1.0 + 1e-3, -1.0, 1.0, 0.0, 2.0)
+EDGE_FLOATS = st.sampled_from(EDGE_VALUES)
 FLOATS = st.floats(allow_nan=True, allow_infinity=True, width=64) | EDGE_FLOATS
 SCALARS = (
     st.floats(-1.0, 1.0)
@@ -80,6 +81,13 @@ DTYPES = st.sampled_from(
 )
 
 
+def edge_floats(dtype: str) -> st.SearchStrategy[float]:
+    """:data:`EDGE_VALUES` rounded to ``dtype``: an array strategy takes only elements its dtype
+    holds exactly (1.001 is neither a float16 nor a float32; rounded, it stays above 1)."""
+    kind = np.dtype(dtype).type
+    return st.sampled_from([float(kind(value)) for value in EDGE_VALUES])
+
+
 def arrays(n: int) -> st.SearchStrategy[np.ndarray]:
     shapes = st.sampled_from([(n,), (), (1, n), (n, 1), (n + 1,), (0,), (1,), (2, 2)])
 
@@ -89,7 +97,8 @@ def arrays(n: int) -> st.SearchStrategy[np.ndarray]:
         if dtype == "<U3":
             return hnp.arrays(dtype, shape, elements=st.text(max_size=3))
         if dtype.startswith("float"):
-            elements = st.floats(-1.0, 1.0, width=16 if dtype == "float16" else 32) | EDGE_FLOATS
+            width = 16 if dtype == "float16" else 32
+            elements = st.floats(-1.0, 1.0, width=width) | edge_floats(dtype)
             return hnp.arrays(dtype, shape, elements=elements)
         return hnp.arrays(dtype, shape)
 
