@@ -34,10 +34,11 @@ lock: setup
 test: setup
 	$(PY) -m pytest -m "not slow" $(PYTEST_ARGS)
 
-# The main job: SAC on LaneKeeping-v0 (sumo-rl-drive train's defaults); a second `make train`
-# reports the finished run, and one that was stopped continues from its last checkpoint.
+# The main job: SAC on LaneKeeping-v0 (sumo-rl-drive train's defaults), seed SEED (0); a second
+# `make train` reports the finished run, and one that was stopped continues from its last checkpoint.
+SEED ?= 0
 train: setup
-	$(VENV)/bin/sumo-rl-drive train --resume
+	$(VENV)/bin/sumo-rl-drive train --resume --seed $(SEED)
 
 # mypy checks what [tool.mypy] files names in pyproject.toml: the package and the two scripts.
 lint: setup
