@@ -110,7 +110,7 @@ ENV HOME=/home/app \
 USER app
 # numba's kernels, compiled once here for the argument types every task passes; the cache is
 # then opened to every uid (a container started with another --user loads it, compiles nothing)
-RUN python -m sumo_rl_drive.warmup --steps 20 \
+RUN python -m sumo_rl_drive.tools.warmup --steps 20 \
     && chmod -R a+rwX /opt/numba-cache \
     && sumo-rl-drive --help > /dev/null
 

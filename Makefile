@@ -45,6 +45,7 @@ lint: setup
 	$(VENV)/bin/ruff check sumo_rl_drive tests networks/tools
 	$(VENV)/bin/ruff format --check sumo_rl_drive tests networks/tools
 	$(VENV)/bin/mypy
+	$(VENV)/bin/lint-imports
 
 format: setup
 	$(VENV)/bin/ruff check --fix sumo_rl_drive tests networks/tools

@@ -24,11 +24,11 @@ from pathlib import Path
 
 import pytest
 from packaging.utils import canonicalize_name
-from test_lock import PROJECT, locked_versions
 
-from sumo_rl_drive.resources import DATA_FOLDERS
+from sumo_rl_drive.common.resources import DATA_FOLDERS
+from tests.helpers import REPO
+from tests.helpers.lock import PROJECT, locked_versions
 
-REPO = Path(__file__).resolve().parents[1]
 NOT_DATA = (".py", ".pyc")  # scripts beside the data (train/generate.py, networks/tools/)
 
 

@@ -59,10 +59,10 @@ def classify(collision: str, speed_kmh: float, fault: str | None, success: bool,
 
 def run(task: str, seeds: Sequence[int]) -> list[Episode]:
     """The task's baseline on one episode per seed (in this process)."""
-    import sumo_rl_drive.envs  # noqa: F401  (registers the tasks)
     from sumo_rl_drive.baselines import make_baseline
+    from sumo_rl_drive.envs import env_id
 
-    env = gym.make(f"sumo_rl_drive/{task}", sim_isolation="inprocess")
+    env = gym.make(env_id(task), sim_isolation="inprocess")
     baseline = make_baseline(task)
     from sumo_rl_drive.envs.core import DrivingEnv
 

@@ -11,22 +11,29 @@ NAMESPACE = "sumo_rl_drive"
 
 # task id -> the env class (module:Class); one scenario file per task in scenarios/.
 ENVS: dict[str, str] = {
-    "CruiseControl-v0": "sumo_rl_drive.envs.cruise_control:CruiseControlEnv",
-    "AdaptiveCruiseControl-v0": "sumo_rl_drive.envs.cruise_control:AdaptiveCruiseControlEnv",
-    "LaneKeeping-v0": "sumo_rl_drive.envs.lane_keeping:LaneKeepingEnv",
-    "LaneKeepingPixels-v0": "sumo_rl_drive.envs.lane_keeping:LaneKeepingPixelsEnv",
-    "CombinedControl-v0": "sumo_rl_drive.envs.combined_control:CombinedControlEnv",
-    "CombinedControlPixels-v0": "sumo_rl_drive.envs.combined_control:CombinedControlPixelsEnv",
+    "CruiseControl-v0": "sumo_rl_drive.envs.tasks.cruise_control:CruiseControlEnv",
+    "AdaptiveCruiseControl-v0": "sumo_rl_drive.envs.tasks.cruise_control:AdaptiveCruiseControlEnv",
+    "LaneKeeping-v0": "sumo_rl_drive.envs.tasks.lane_keeping:LaneKeepingEnv",
+    "LaneKeepingPixels-v0": "sumo_rl_drive.envs.tasks.lane_keeping:LaneKeepingPixelsEnv",
+    "CombinedControl-v0": "sumo_rl_drive.envs.tasks.combined_control:CombinedControlEnv",
+    "CombinedControlPixels-v0": (
+        "sumo_rl_drive.envs.tasks.combined_control:CombinedControlPixelsEnv"
+    ),
     "AdaptiveCombinedControl-v0": (
-        "sumo_rl_drive.envs.combined_control:AdaptiveCombinedControlEnv"
+        "sumo_rl_drive.envs.tasks.combined_control:AdaptiveCombinedControlEnv"
     ),
     "AdaptiveCombinedControlPixels-v0": (
-        "sumo_rl_drive.envs.combined_control:AdaptiveCombinedControlPixelsEnv"
+        "sumo_rl_drive.envs.tasks.combined_control:AdaptiveCombinedControlPixelsEnv"
     ),
-    "ObstacleAvoidance-v0": "sumo_rl_drive.envs.obstacle_avoidance:ObstacleAvoidanceEnv",
-    "Navigation-v0": "sumo_rl_drive.envs.navigation_env:NavigationEnv",
-    "AdaptiveNavigation-v0": "sumo_rl_drive.envs.navigation_env:AdaptiveNavigationEnv",
+    "ObstacleAvoidance-v0": "sumo_rl_drive.envs.tasks.obstacle_avoidance:ObstacleAvoidanceEnv",
+    "Navigation-v0": "sumo_rl_drive.envs.tasks.navigation:NavigationEnv",
+    "AdaptiveNavigation-v0": "sumo_rl_drive.envs.tasks.navigation:AdaptiveNavigationEnv",
 }
+
+
+def env_id(task: str) -> str:
+    """The registered id of a task: ``sumo_rl_drive/<task>`` (a full id is kept as it is)."""
+    return task if "/" in task else f"{NAMESPACE}/{task}"
 
 
 def task_of_class(cls: type, table: Mapping[str, str], inherited: str = "") -> str:
@@ -67,4 +74,4 @@ def register_envs() -> list[str]:
     return ids
 
 
-__all__ = ["ENVS", "NAMESPACE", "make_task", "register_envs", "task_of_class"]
+__all__ = ["ENVS", "NAMESPACE", "env_id", "make_task", "register_envs", "task_of_class"]

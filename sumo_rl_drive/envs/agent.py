@@ -20,8 +20,8 @@ import numpy as np
 
 from sumo_rl_drive.envs.actions import ActionSpec
 from sumo_rl_drive.envs.config import TaskConfig
-from sumo_rl_drive.envs.junctions import junction_info
-from sumo_rl_drive.envs.navigation import Navigator
+from sumo_rl_drive.envs.junction_info import junction_info
+from sumo_rl_drive.envs.navigator import Navigator
 from sumo_rl_drive.envs.observations import Observation
 from sumo_rl_drive.envs.rewards import Reward
 from sumo_rl_drive.envs.schedules import TargetSpeedScheduler, ThrottleScheduler

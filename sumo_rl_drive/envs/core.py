@@ -19,7 +19,7 @@ from sumo_rl_drive.envs.actions import ActionSpec, make_action
 from sumo_rl_drive.envs.agent import EGO, EgoAgent
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.errors import ResetNeededError
-from sumo_rl_drive.envs.navigation import Navigator
+from sumo_rl_drive.envs.navigator import Navigator
 from sumo_rl_drive.envs.observations import VECTORS, PixelObservation, VectorObservation
 from sumo_rl_drive.envs.rewards import REWARDS
 from sumo_rl_drive.envs.solo import SoloEngine

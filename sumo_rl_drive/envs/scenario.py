@@ -9,11 +9,11 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from sumo_rl_drive.config_files import read_mapping
+from sumo_rl_drive.common.resources import data_dir
+from sumo_rl_drive.common.yaml_files import read_mapping
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.spawn import SpawnError, resolve_spawns
 from sumo_rl_drive.errors import SumoRlDriveError
-from sumo_rl_drive.resources import data_dir
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim.errors import NetworkFileError, UnknownIdError
 from sumo_rl_drive.sim.netfile import resolve_network

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from sumo_rl_drive.frozen import fast_init
+from sumo_rl_drive.common.frozen import fast_init
 from sumo_rl_drive.road.base import LaneChange
 from sumo_rl_drive.vehicle.collision import Collision
 from sumo_rl_drive.vehicle.dynamics import VehicleState

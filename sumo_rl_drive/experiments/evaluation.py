@@ -17,7 +17,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from sumo_rl_drive.envs import NAMESPACE
+from sumo_rl_drive.envs import env_id
 from sumo_rl_drive.errors import ConfigError
 
 EVAL_SEED_START = 1000
@@ -98,11 +98,6 @@ class EvalResult:
         return out
 
 
-def env_id(task: str) -> str:
-    """The registered id of a task: ``sumo_rl_drive/<task>`` (a full id is kept as it is)."""
-    return task if "/" in task else f"{NAMESPACE}/{task}"
-
-
 def run_episodes(
     env: gym.Env[Any, Any],
     act: Callable[[Any], Any],
@@ -144,16 +139,16 @@ def make_eval_env(
     """The env an evaluation runs on: the task with the given action type.
 
     ``in_worker``: True puts all of it in a worker process
-    (:class:`~sumo_rl_drive.worker_env.WorkerEnv`); None (what a training run uses beside its
+    (:class:`~sumo_rl_drive.vector.worker_env.WorkerEnv`); None (what a training run uses beside its
     training env, which holds this process's SUMO) does so for a task whose car has a SUMO
     twin, and keeps the env here otherwise (its SUMO then in a worker, asked nothing per step).
     """
     if in_worker is None:
-        from sumo_rl_drive.vec_env import is_solo
+        from sumo_rl_drive.vector.batched import is_solo
 
         in_worker = not is_solo(task, {"action_type": action_type, **kwargs})
     if in_worker:
-        from sumo_rl_drive.worker_env import WorkerEnv
+        from sumo_rl_drive.vector.worker_env import WorkerEnv
 
         return WorkerEnv(env_id(task), action_type=action_type, **kwargs)
     return gym.make(env_id(task), action_type=action_type, **kwargs)
@@ -214,7 +209,6 @@ __all__ = [
     "EVAL_SEED_START",
     "EpisodeResult",
     "EvalResult",
-    "env_id",
     "eval_seeds",
     "evaluate_baseline",
     "evaluate_model",

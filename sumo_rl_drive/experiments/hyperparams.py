@@ -32,7 +32,8 @@ from stable_baselines3.common.type_aliases import GymEnv
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
 
 from sumo_rl_drive.algos import ALGORITHMS
-from sumo_rl_drive.config_files import read_mapping
+from sumo_rl_drive.common.resources import data_dir
+from sumo_rl_drive.common.yaml_files import read_mapping
 from sumo_rl_drive.envs import ENVS, NAMESPACE
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.algo_configs import (
@@ -52,7 +53,6 @@ from sumo_rl_drive.experiments.algo_configs import (
     TQCConfig,
     TQCPolicyKwargs,
 )
-from sumo_rl_drive.resources import data_dir
 
 TASKS: tuple[str, ...] = tuple(ENVS)
 """The task ids that have hyperparameter files (``sumo_rl_drive.envs.ENVS``)."""

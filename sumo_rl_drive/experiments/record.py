@@ -19,8 +19,8 @@ import cv2
 import gymnasium as gym
 import numpy as np
 
+from sumo_rl_drive.envs import env_id
 from sumo_rl_drive.errors import ConfigError
-from sumo_rl_drive.experiments.evaluation import env_id
 
 FPS = 10
 """Frames per second of a video: one frame per env step of 0.1 s, so it plays in real time."""

@@ -31,13 +31,12 @@ from pydantic import (
 )
 
 from sumo_rl_drive.algos import ALGORITHMS
-from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.envs import ENVS, env_id
 from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.checkpoint import CheckpointState, load_buffer
 from sumo_rl_drive.experiments.evaluation import (
     EvalResult,
-    env_id,
     eval_seeds,
     evaluate_baseline,
     evaluate_model,
@@ -247,8 +246,6 @@ def _make_env_fn(
     def make() -> gym.Env[Any, Any]:
         from stable_baselines3.common.monitor import Monitor
 
-        import sumo_rl_drive  # noqa: F401 - registers the tasks in a fresh subprocess
-
         return Monitor(gym.make(env_id(task), action_type=action_type, sim_isolation=sim_isolation))
 
     return make
@@ -258,13 +255,13 @@ def make_train_env(
     task: str, action_type: str, n_envs: int, sim_isolation: Isolation = "auto"
 ) -> Any:
     """The training VecEnv: one env in this process, or ``n_envs`` made by
-    :func:`~sumo_rl_drive.vec_env.make_vec_env` (a block of envs in this process and blocks in
-    worker processes, each stepped per message, observations in shared memory), each wrapped
-    in SB3's ``Monitor``;
+    :func:`~sumo_rl_drive.vector.batched.make_vec_env` (a block of envs in this process and
+    blocks in worker processes, each stepped per message, observations in shared memory), each
+    wrapped in SB3's ``Monitor``;
     ``sim_isolation`` is passed to every env."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from sumo_rl_drive.vec_env import make_vec_env
+    from sumo_rl_drive.vector.batched import make_vec_env
 
     if n_envs == 1:
         return DummyVecEnv([_make_env_fn(task, action_type, sim_isolation)])
@@ -443,7 +440,7 @@ def _train(
     env: Any
     eval_env: Any
     if spec.agents is not None:
-        from sumo_rl_drive.multiagent import training as ma
+        from sumo_rl_drive.experiments import multiagent_eval as ma
 
         env, eval_env, evaluate = ma.train_and_eval_envs(spec, config.action_type, seeds)
     else:
@@ -501,7 +498,7 @@ def _train(
         eval_env.close()
     baseline = None
     if spec.baseline and spec.agents is not None:
-        from sumo_rl_drive.multiagent import training as ma
+        from sumo_rl_drive.experiments import multiagent_eval as ma
 
         baseline = ma.baseline_of(spec, seeds)
     elif spec.baseline:

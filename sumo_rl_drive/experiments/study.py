@@ -39,7 +39,7 @@ from pydantic import (
 )
 
 from sumo_rl_drive.algos import ALGORITHMS
-from sumo_rl_drive.config_files import read_mapping
+from sumo_rl_drive.common.yaml_files import read_mapping
 from sumo_rl_drive.envs import ENVS
 from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.errors import SumoRlDriveError

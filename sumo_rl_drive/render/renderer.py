@@ -32,7 +32,7 @@ import cv2
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from sumo_rl_drive.jit import njit
+from sumo_rl_drive.common.jit import njit
 from sumo_rl_drive.render.palette import GRAY, RGB, GrayPalette, RgbPalette
 from sumo_rl_drive.render.static_layer import (
     RAISED_MIN_Z,
@@ -209,8 +209,8 @@ def _box_corners(
     x, y, yaw, length, width) through the world-to-pixel map ``[col, row] = A [x, y] + b``,
     corners front-right, front-left, rear-left, rear-right (as ``Box2D.corners``).
 
-    One explicit formula per corner, the same with numba (see :mod:`sumo_rl_drive.jit`) and in
-    Python, so both give the same pixels."""
+    One explicit formula per corner, the same with numba (see :mod:`sumo_rl_drive.common.jit`)
+    and in Python, so both give the same pixels."""
     n = data.shape[0]
     out = np.empty((n, 4, 2), dtype=np.float64)
     for i in range(n):

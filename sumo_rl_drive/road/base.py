@@ -18,7 +18,7 @@ from enum import Enum
 import numpy as np
 from numpy.typing import NDArray
 
-from sumo_rl_drive.frozen import fast_init
+from sumo_rl_drive.common.frozen import fast_init
 
 FloatArray = NDArray[np.float64]
 

@@ -25,7 +25,7 @@ from typing import Literal, cast
 import numpy as np
 from numpy.typing import NDArray
 
-from sumo_rl_drive.jit import njit
+from sumo_rl_drive.common.jit import njit
 from sumo_rl_drive.road.base import FloatArray, Lane, LanePose, RoadMap
 from sumo_rl_drive.sim.netfile import (
     READ_ERRORS,
@@ -589,7 +589,7 @@ def _nearest_loop(
     """The nearest segment of a cell block that passes the level and direction tests, as
     ``SumoRoadMap.locate``'s numpy code finds it (the first of equal distances): its index
     (-1 for none), projection parameter [m], foot-to-point vector (fx, fy) and distance [m].
-    Compiled with numba (see :mod:`sumo_rl_drive.jit`); never run as Python."""
+    Compiled with numba (see :mod:`sumo_rl_drive.common.jit`); never run as Python."""
     best = -1
     best_d = math.inf
     best_t = best_fx = best_fy = 0.0

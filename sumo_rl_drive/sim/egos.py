@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sumo_rl_drive.frozen import fast_init
+from sumo_rl_drive.common.frozen import fast_init
 from sumo_rl_drive.sim.junctions import JunctionView
 from sumo_rl_drive.sim.neighbours import Neighbours
 from sumo_rl_drive.sim.obstacles import Obstacle

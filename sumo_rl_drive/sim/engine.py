@@ -8,7 +8,6 @@ methods take and return plain, picklable values so that both work alike.
 from __future__ import annotations
 
 import importlib
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -26,21 +25,13 @@ from sumo_rl_drive.sim.junctions import JunctionWatch
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
 from sumo_rl_drive.sim.netfile import check_network_file, sumo_complaint
 from sumo_rl_drive.sim.obstacles import Obstacles
-from sumo_rl_drive.sim.protocol import EpisodeSpec
+from sumo_rl_drive.sim.protocol import EpisodeCounters, EpisodeSpec
 from sumo_rl_drive.sim.routing import Route, Router
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
 from sumo_rl_drive.sim.topology import Topology
 from sumo_rl_drive.sim.traffic import BackgroundTraffic
 from sumo_rl_drive.sim.twins import EgoTwins
-
-
-@dataclass
-class EpisodeCounters:
-    steps: int = 0
-    teleports: int = 0
-    collisions: int = 0
-    extra: dict[str, int] = field(default_factory=dict)
 
 
 def sumo_args(config: SessionConfig, seed: int) -> list[str]:

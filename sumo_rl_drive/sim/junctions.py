@@ -22,7 +22,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from sumo_rl_drive.frozen import fast_init
+from sumo_rl_drive.common.frozen import fast_init
 
 JUNCTION_RANGE = 50.0  # the next junction is watched from this far before its stop line [m]
 FOE_RANGE = 80.0  # foes are watched from this far before their stop line [m]

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from sumo_rl_drive.frozen import fast_init
+from sumo_rl_drive.common.frozen import fast_init
 
 LEVEL_TOLERANCE = 3.0  # [m]
 MAX_GRADE = 0.07  # steepest ramp expected [-]

@@ -12,8 +12,8 @@ from pathlib import Path
 from typing import Any
 from xml.etree import ElementTree
 
+from sumo_rl_drive.common.resources import data_dir
 from sumo_rl_drive.errors import SumoRlDriveError
-from sumo_rl_drive.resources import data_dir
 
 BUNDLED_MAPS = ("highway_eight", "long_straights", "rural_junctions")
 

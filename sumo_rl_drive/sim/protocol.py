@@ -26,10 +26,20 @@ from sumo_rl_drive.sim.config import (
 from sumo_rl_drive.sim.egos import EgoMove, EgoStep, StepReport
 
 if TYPE_CHECKING:
-    from sumo_rl_drive.sim.engine import EpisodeCounters
     from sumo_rl_drive.sim.neighbours import Neighbours
     from sumo_rl_drive.sim.routing import Route
     from sumo_rl_drive.sim.topology import Topology
+
+
+@dataclass
+class EpisodeCounters:
+    """What :meth:`EngineCommands.run` counted: steps, teleports, collisions, and per-cause
+    extras."""
+
+    steps: int = 0
+    teleports: int = 0
+    collisions: int = 0
+    extra: dict[str, int] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

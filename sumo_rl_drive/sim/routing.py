@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from enum import IntEnum
 from typing import Any
 
-from sumo_rl_drive.frozen import fast_init
+from sumo_rl_drive.common.frozen import fast_init
 from sumo_rl_drive.sim.errors import RouteNotFoundError, UnknownIdError
 from sumo_rl_drive.sim.topology import Topology
 

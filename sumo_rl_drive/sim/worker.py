@@ -29,16 +29,15 @@ from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from sumo_rl_drive.common.waiting import DEFAULT_SPIN, Waiter, usable_cores
 from sumo_rl_drive.sim.errors import SumoCommandError, WorkerError, WorkerLostError
 from sumo_rl_drive.sim.protocol import COMMANDS
-from sumo_rl_drive.sim.waiting import DEFAULT_SPIN, Waiter, usable_cores
 
 if TYPE_CHECKING:
     from sumo_rl_drive.sim.config import SessionConfig, TrafficConfig
     from sumo_rl_drive.sim.egos import EgoMove, EgoStep, StepReport
-    from sumo_rl_drive.sim.engine import EpisodeCounters
     from sumo_rl_drive.sim.neighbours import Neighbours
-    from sumo_rl_drive.sim.protocol import EpisodeSpec
+    from sumo_rl_drive.sim.protocol import EpisodeCounters, EpisodeSpec
     from sumo_rl_drive.sim.routing import Route
     from sumo_rl_drive.sim.topology import Topology
 
@@ -95,7 +94,7 @@ class EngineWorker:
 
     Args:
         spin: how long each side polls for the other's next message before it blocks [s]
-            (:mod:`sumo_rl_drive.sim.waiting`); default 300 µs while this process and its
+            (:mod:`sumo_rl_drive.common.waiting`); default 300 µs while this process and its
             live workers fit the usable cores, else 0.
     """
 

@@ -2,7 +2,7 @@
 
 FD is the worker's end of a socket pair inherited from the process that started it
 (:class:`sumo_rl_drive.sim.worker.EngineWorker`); SPIN how long it polls for the next command
-before it blocks [s] (:mod:`sumo_rl_drive.sim.waiting`; default 0).
+before it blocks [s] (:mod:`sumo_rl_drive.common.waiting`; default 0).
 """
 
 from __future__ import annotations

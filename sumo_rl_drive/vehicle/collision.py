@@ -9,7 +9,7 @@ from enum import Enum
 
 import numpy as np
 
-from sumo_rl_drive.frozen import fast_init
+from sumo_rl_drive.common.frozen import fast_init
 from sumo_rl_drive.road.base import LanePose, RoadMap
 from sumo_rl_drive.sim.egos import EGO_TYPE
 from sumo_rl_drive.sim.neighbours import Neighbours

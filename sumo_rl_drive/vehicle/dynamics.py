@@ -25,7 +25,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from sumo_rl_drive.jit import njit
+from sumo_rl_drive.common.jit import njit
 from sumo_rl_drive.vehicle.config import VehicleParams
 from sumo_rl_drive.vehicle.geometry import Box2D
 

@@ -1,4 +1,4 @@
-"""Every task on networks nobody tuned for it (``tests/any_networks.py``): small OpenStreetMap
+"""Every task on networks nobody tuned for it (``tests/helpers/networks.py``): small OpenStreetMap
 files imported with ``netconvert --osm`` (plain, with sidewalks and bike lanes, with the OSM
 web wizard's guesses) and a ``netgenerate`` grid with sidewalks and bike lanes.
 
@@ -21,13 +21,13 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import sumolib
-from any_networks import NETWORKS, build
 
 import sumo_rl_drive  # noqa: F401
 from sumo_rl_drive.envs import ENVS
-from sumo_rl_drive.envs.fingerprint import ActionSource
 from sumo_rl_drive.envs.spawn import SpawnError
 from sumo_rl_drive.sim.routing import Instruction
+from sumo_rl_drive.tools.fingerprint import ActionSource
+from tests.helpers.networks import NETWORKS, build
 
 TASKS = sorted(ENVS)
 NAVIGATION = ("Navigation-v0", "AdaptiveNavigation-v0")

@@ -1,13 +1,13 @@
 """Determinism across processes: same seed and actions give the same bytes, in any process.
 
 Fingerprints (hashes of observation bytes, rewards, ends and infos over seeded rollouts with
-resets: ``sumo_rl_drive/envs/fingerprint.py``) are made in fresh interpreters, two at a time
+resets: ``sumo_rl_drive/tools/fingerprint.py``) are made in fresh interpreters, two at a time
 with different ``PYTHONHASHSEED`` (nothing may depend on the order of sets or str-keyed
 hashing), and compared with the reference fingerprints in
 ``tests/envs/fixtures/determinism/<task>.json``, which were made in yet another process. A
 change of behaviour therefore fails here until the fixtures are regenerated on purpose::
 
-    .venv/bin/python -m sumo_rl_drive.envs.fingerprint --fixtures tests/envs/fixtures/determinism
+    .venv/bin/python -m sumo_rl_drive.tools.fingerprint --fixtures tests/envs/fixtures/determinism
 
 Fast test (the normal suite): 3,000 steps of the vector tasks and 1,000 of the pixel, traffic
 and navigation tasks (random and noisy-baseline policies; 1,000 / 250 steps of discrete
@@ -29,19 +29,19 @@ from typing import Any
 import pytest
 
 from sumo_rl_drive.envs import ENVS
-from sumo_rl_drive.envs.fingerprint import (
+from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
+from sumo_rl_drive.tools.fingerprint import (
     FIXTURE_RUNS,
     FIXTURE_STEPS,
     first_difference,
     fixture_specs,
     provenance,
 )
-from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
 
 FIXTURES = Path(__file__).parent / "fixtures" / "determinism"
 TASKS = sorted(ENVS)
 UPDATE = (
-    ".venv/bin/python -m sumo_rl_drive.envs.fingerprint --fixtures tests/envs/fixtures/determinism"
+    ".venv/bin/python -m sumo_rl_drive.tools.fingerprint --fixtures tests/envs/fixtures/determinism"
 )
 
 
@@ -66,7 +66,7 @@ def _run_in_two_processes(
     first: list[dict[str, Any]], second: list[dict[str, Any]]
 ) -> list[list[dict[str, Any]]]:
     """The fingerprints of two lists of runs from two interpreters started side by side."""
-    module = [sys.executable, "-m", "sumo_rl_drive.envs.fingerprint", "--runs"]
+    module = [sys.executable, "-m", "sumo_rl_drive.tools.fingerprint", "--runs"]
     procs = [
         subprocess.Popen(
             [*module, json.dumps(specs)],

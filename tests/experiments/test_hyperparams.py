@@ -47,8 +47,8 @@ from sumo_rl_drive.experiments.hyperparams import (
     train_dir,
     with_overrides,
 )
+from tests.helpers import REPO
 
-REPO = Path(__file__).resolve().parents[2]
 PAIRS = [(task, algo) for task in TASKS for algo in ALGORITHM_NAMES]
 NAVIGATION = ("Navigation-v0", "AdaptiveNavigation-v0")
 

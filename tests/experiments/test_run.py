@@ -364,7 +364,7 @@ def test_keep_only_the_last_checkpoint(tmp_path: Path) -> None:
 
 def test_several_envs_train_through_make_vec_env(tmp_path: Path) -> None:
     from sumo_rl_drive.experiments.run import make_train_env
-    from sumo_rl_drive.vec_env import BatchedVecEnv
+    from sumo_rl_drive.vector.batched import BatchedVecEnv
 
     vec = make_train_env("LaneKeeping-v0", "continuous", 2)
     try:

@@ -19,8 +19,8 @@ import pytest
 from sumo_rl_drive.cli import main
 from sumo_rl_drive.experiments.runfiles import RunPaths, read_csv
 from sumo_rl_drive.experiments.study import load_study
+from tests.helpers import REPO
 
-REPO = Path(__file__).resolve().parents[2]
 SMOKE = REPO / "train" / "studies" / "smoke.yaml"
 
 

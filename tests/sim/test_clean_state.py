@@ -10,7 +10,7 @@ import gymnasium as gym
 import pytest
 
 import sumo_rl_drive  # noqa: F401  (registers the envs)
-from sumo_rl_drive.envs.fingerprint import (
+from sumo_rl_drive.tools.fingerprint import (
     ActionSource,
     NoisyBaseline,
     canonical_info,

@@ -13,13 +13,13 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from any_networks import netgenerate_grid
-from junction_stage import LanePath, Stage, find_pair, links
 
 from sumo_rl_drive.sim import SessionConfig, SumoSession, resolve_network
 from sumo_rl_drive.sim.egos import EgoMove
 from sumo_rl_drive.sim.engine import SumoEngine
 from sumo_rl_drive.sim.junctions import JunctionLogic, collision_fault
+from tests.helpers.junction_stage import LanePath, Stage, find_pair, links
+from tests.helpers.networks import netgenerate_grid
 
 GRID = ("--grid.number", "3", "--grid.length", "120", "--default.lanenumber", "1")
 

@@ -1,4 +1,4 @@
-"""The simulation layer on networks nobody tuned for it (``tests/any_networks.py``): the
+"""The simulation layer on networks nobody tuned for it (``tests/helpers/networks.py``): the
 topology holds only what a passenger car may use, routes respect one-way streets and the
 roundabout, and background traffic departs and drives only on lanes a car may use, never on
 a dead end. Every check is against sumolib's or libsumo's own reading of the network."""
@@ -9,12 +9,12 @@ from pathlib import Path
 
 import pytest
 import sumolib
-from any_networks import NETWORKS, build
 
 from sumo_rl_drive.sim import SessionConfig, SumoSession, TrafficConfig
 from sumo_rl_drive.sim.errors import UnknownIdError
 from sumo_rl_drive.sim.permissions import allows
 from sumo_rl_drive.sim.topology import Topology
+from tests.helpers.networks import NETWORKS, build
 
 
 @pytest.fixture(scope="module")

@@ -27,8 +27,7 @@ from sumo_rl_drive.envs import ENVS, NAMESPACE
 from sumo_rl_drive.experiments.hyperparams import load_hyperparameters, train_dir
 from sumo_rl_drive.experiments.run import DEFAULT_STEPS
 from sumo_rl_drive.zoo import register, zoo_conf_path
-
-REPO = Path(__file__).resolve().parents[2]
+from tests.helpers import REPO
 
 
 @functools.cache

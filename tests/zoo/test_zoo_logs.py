@@ -20,8 +20,7 @@ from sumo_rl_drive.cli import main as cli_main
 from sumo_rl_drive.experiments.run import RunSpec, train_run
 from sumo_rl_drive.experiments.runfiles import RunPaths, read_csv
 from sumo_rl_drive.zoo.logs import ZooExportError, export_run, zoo_run_name
-
-REPO = Path(__file__).resolve().parents[2]
+from tests.helpers import REPO
 
 
 @pytest.fixture(scope="module")

@@ -22,8 +22,7 @@ from stable_baselines3.common.monitor import load_results
 from sumo_rl_drive.algos import ALGORITHMS, ImageVectorExtractor
 from sumo_rl_drive.envs import ENVS, NAMESPACE
 from sumo_rl_drive.zoo import zoo_conf_path
-
-REPO = Path(__file__).resolve().parents[2]
+from tests.helpers import REPO
 
 
 def _line(mode: str, command: list[str]) -> str:

@@ -1,1 +1,0 @@
-"""Tests of sumo_rl_drive.algos."""
