@@ -536,10 +536,11 @@ class SumoRoadMap(RoadMap):
         import cv2
 
         if self._junctions_f32 is None:
-            self._junctions_f32 = [
-                (p.astype(np.float32), *p.min(axis=0).tolist(), *p.max(axis=0).tolist())
-                for p in self.junction_polygons
-            ]
+            boxes = []
+            for p in self.junction_polygons:
+                (x0, y0), (x1, y1) = p.min(axis=0).tolist(), p.max(axis=0).tolist()
+                boxes.append((p.astype(np.float32), x0, y0, x1, y1))
+            self._junctions_f32 = boxes
         for poly, x0, y0, x1, y1 in self._junctions_f32:
             if x0 <= x <= x1 and y0 <= y <= y1 and cv2.pointPolygonTest(poly, (x, y), False) >= 0:
                 return True
