@@ -1,4 +1,4 @@
-"""Throughput of the registered envs against their true SUMO floor (``sumo-rl-drive bench``).
+"""Throughput of the registered envs against their true SUMO floor (``sumo-rl-drive bench envs``).
 
 Per task, in one run: random actions in one process, the step time with resets timed apart
 (wall clock, and this process's CPU time: the figure to compare on a shared machine), the
@@ -6,6 +6,9 @@ throughput a learner sees with the resets included, and the floor: what SUMO its
 cost for the same scene -- ``moveToXY`` of one vehicle and ``simulationStep`` on the same map
 with as many vehicles as the env had in SUMO (its mean over the timed steps), measured right
 after the env.
+
+:func:`bench_against_peer` times the tasks in interleaved rounds, with highway-env
+(:mod:`sumo_rl_drive.bench.peers`) first in every round where it is installed and wanted.
 """
 
 from __future__ import annotations
@@ -13,24 +16,56 @@ from __future__ import annotations
 import math
 import statistics
 import time
-from dataclasses import asdict, dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
+from sumo_rl_drive.bench.common import (
+    WARMUP_STEPS,
+    Column,
+    Row,
+    interleaved,
+    median,
+    median_row,
+    ratios,
+    warm_up,
+)
+from sumo_rl_drive.bench.peers import PeerBenchRow, bench_highway_env
 from sumo_rl_drive.sim import SumoSession, TrafficConfig
 
-WARMUP_STEPS = 50
-"""Untimed steps before every throughput measurement (ours and the peers'): first-call costs
-such as loading the compiled dynamics from numba's cache or rasterising a map stay out."""
+__all__ = [
+    "ENV_COLUMNS",
+    "PEER",
+    "SIM_SECONDS_COLUMNS",
+    "WARMUP_STEPS",
+    "EnvBenchRow",
+    "PeerComparison",
+    "SimSecondsRow",
+    "bench_against_peer",
+    "bench_env",
+    "libsumo_floor",
+]
 
 VECTOR_MARGIN_US = 40.0
 """Target of a vector task: a step costs at most its floor plus this [µs]."""
 PIXEL_FACTOR, PIXEL_MARGIN_US = 1.25, 60.0
 """Target of a pixel task: a step costs at most ``PIXEL_FACTOR`` × floor + this [µs]."""
+STEP_SECONDS = 0.1
+"""Simulated time of one of our env steps [s]."""
 
 
 @dataclass(frozen=True)
-class EnvBenchRow:
+class EnvBenchRow(Row):
     """Throughput of one registered env with random actions (one process)."""
+
+    DERIVED = (
+        "steps_per_s",
+        "steps_per_s_with_resets",
+        "cpu_steps_per_s_with_resets",
+        "vs_floor",
+        "target_step_us",
+        "over_floor_us",
+    )
 
     task: str
     steps: int
@@ -70,15 +105,15 @@ class EnvBenchRow:
             return PIXEL_FACTOR * self.floor_step_us + PIXEL_MARGIN_US
         return self.floor_step_us + VECTOR_MARGIN_US
 
-    def as_dict(self) -> dict[str, float | int | str | bool]:
-        d = asdict(self)
-        d["steps_per_s"] = self.steps_per_s
-        d["steps_per_s_with_resets"] = self.steps_per_s_with_resets
-        d["cpu_steps_per_s_with_resets"] = self.cpu_steps_per_s_with_resets
-        d["vs_floor"] = self.step_us / self.floor_step_us
-        d["target_step_us"] = self.target_step_us
-        d["over_floor_us"] = self.step_us - self.floor_step_us
-        return d
+    @property
+    def vs_floor(self) -> float:
+        """The step time over the floor's."""
+        return self.step_us / self.floor_step_us
+
+    @property
+    def over_floor_us(self) -> float:
+        """The step time above the floor's [µs]."""
+        return self.step_us - self.floor_step_us
 
 
 def libsumo_floor(
@@ -120,15 +155,6 @@ def libsumo_floor(
             e.traffic.after_step(tuple(api.simulation.getArrivedIDList()))
             counts.append(api.vehicle.getIDCount())
         return 1e6 * wall / steps, 1e6 * cpu / steps, statistics.fmean(counts)
-
-
-def warm_up(env: Any, seed: int) -> None:
-    """:data:`WARMUP_STEPS` untimed random steps (resetting as episodes end)."""
-    env.reset(seed=seed)
-    for _ in range(WARMUP_STEPS):
-        _, _, term, trunc, _ = env.step(env.action_space.sample())
-        if term or trunc:
-            env.reset()
 
 
 def _sumo_vehicles(env: Any) -> int:
@@ -198,3 +224,132 @@ def bench_env(task: str, steps: int = 3000, seed: int = 0) -> EnvBenchRow:
         floor_vehicles=floor_vehicles,
         cpu_step_us=1e6 * (cpu - reset_cpu) / steps,
     )
+
+
+PEER = "peer"
+"""The peer's key in :func:`bench_against_peer`'s plan (task ids contain a version suffix)."""
+
+
+@dataclass(frozen=True)
+class SimSecondsRow(Row):
+    """One line of the comparison with the peer: an env's (or the peer's) simulated seconds
+    per wall-clock second, and its ratio to the peer's, round by round and the median."""
+
+    name: str
+    steps_per_s: float  # of the median round [steps/s]
+    step_seconds: float  # simulated time per step [s]
+    sim_seconds_per_s: float  # simulated seconds per wall-clock second
+    rounds_steps_per_s: tuple[float, ...]  # every round's [steps/s]
+    ratio_median: float  # sim seconds per second over the peer's, median of the rounds
+    ratio_rounds: tuple[float, ...]  # the same, round by round
+    peer: bool = False  # the peer's own line (its ratio 1)
+
+
+@dataclass(frozen=True)
+class PeerComparison:
+    """Our envs against the peer, measured in interleaved rounds (peer, then every env, per
+    round), so that a slow spell of the machine hits both sides alike.
+
+    Attributes:
+        envs: per task, the round with the median step time.
+        peer: the peer's round with the median throughput, or None when it is not installed.
+        env_rounds: per task, steps/s of every round.
+        peer_rounds: the peer's steps/s of every round.
+    """
+
+    envs: list[EnvBenchRow]
+    peer: PeerBenchRow | None
+    env_rounds: dict[str, list[float]]
+    peer_rounds: list[float]
+
+    def ratios(self, task: str) -> list[float]:
+        """Simulated seconds per second of ``task`` over the peer's, round by round."""
+        if self.peer is None:
+            return []
+        step_s = self.peer.step_seconds
+        return ratios(
+            [STEP_SECONDS * ours for ours in self.env_rounds[task]],
+            [peer * step_s for peer in self.peer_rounds],
+        )
+
+    def median_ratio(self, task: str) -> float:
+        """The median over the rounds of :meth:`ratios` (NaN without the peer)."""
+        return median(self.ratios(task))
+
+    def env_dicts(self) -> list[dict[str, Any]]:
+        """The env rows as dicts, each with its rounds' steps/s (``rounds_steps_per_s``)."""
+        return [{**r.as_dict(), "rounds_steps_per_s": self.env_rounds[r.task]} for r in self.envs]
+
+    def sim_seconds_rows(self) -> list[SimSecondsRow]:
+        """The peer's line, then every env's (none without the peer)."""
+        peer = self.peer
+        if peer is None:
+            return []
+        rounds = tuple(self.peer_rounds)
+        lines = [
+            SimSecondsRow(
+                peer.name, peer.steps_per_s, peer.step_seconds, peer.sim_seconds_per_s, rounds,
+                1.0, tuple(1.0 for _ in rounds), peer=True,
+            )
+        ]  # fmt: skip
+        for r in self.envs:
+            lines.append(
+                SimSecondsRow(
+                    r.task, r.steps_per_s, STEP_SECONDS, r.steps_per_s * STEP_SECONDS,
+                    tuple(self.env_rounds[r.task]), self.median_ratio(r.task),
+                    tuple(self.ratios(r.task)),
+                )
+            )  # fmt: skip
+        return lines
+
+
+def bench_against_peer(
+    tasks: Sequence[str], steps: int = 3000, rounds: int = 3, peer: bool = True
+) -> PeerComparison:
+    """Time every task (and highway-env's ``highway-fast-v0`` when ``peer`` and installed)
+    ``rounds`` times, interleaved; round ``r`` uses seed ``r``."""
+
+    def measure(key: str, r: int) -> EnvBenchRow | PeerBenchRow | None:
+        return bench_highway_env(seed=r) if key == PEER else bench_env(key, steps=steps, seed=r)
+
+    samples = interleaved([*([PEER] if peer else []), *tasks], rounds, measure)
+    per_task = {t: [x for x in samples[t] if isinstance(x, EnvBenchRow)] for t in tasks}
+    peers = [x for x in samples.get(PEER, []) if isinstance(x, PeerBenchRow)]
+    return PeerComparison(
+        envs=[median_row(per_task[t], key=lambda row: row.step_us) for t in tasks],
+        peer=median_row(peers, key=lambda row: row.steps_per_s) if peers else None,
+        env_rounds={t: [row.steps_per_s for row in per_task[t]] for t in tasks},
+        peer_rounds=[row.steps_per_s for row in peers],
+    )
+
+
+ENV_COLUMNS = (
+    Column("task", "task"),
+    Column("steps/s", "steps_per_s", ",.0f"),
+    Column("with resets", "steps_per_s_with_resets", ",.0f"),
+    Column("with resets (CPU)", "cpu_steps_per_s_with_resets", ",.0f"),
+    Column("step [µs]", "step_us", ".0f"),
+    Column("step CPU [µs]", "cpu_step_us", ".0f"),
+    Column("reset [ms]", "reset_ms", ".2f"),
+    Column("vehicles", "vehicles", ".1f"),
+    Column("floor [µs]", "floor_step_us", ".0f"),
+    Column("floor CPU [µs]", "floor_cpu_us", ".0f"),
+    Column("target [µs]", "target_step_us", ".0f"),
+    Column("× floor", "vs_floor", ".1f"),
+)
+"""The columns of the env table (:class:`EnvBenchRow`)."""
+
+
+def _joined(values: Sequence[float]) -> str:
+    return " ".join(f"{v:.1f}" for v in values)
+
+
+SIM_SECONDS_COLUMNS = (
+    Column("env", "name"),
+    Column("steps/s", lambda r: format(r.steps_per_s, ".1f" if r.peer else ",.0f")),
+    Column("s per step", "step_seconds", "g"),
+    Column("sim s / s", lambda r: format(r.sim_seconds_per_s, ".1f" if r.peer else ".0f")),
+    Column("ours ÷ peer", "ratio_median", ".1f"),
+    Column("per round", lambda r: _joined(r.rounds_steps_per_s if r.peer else r.ratio_rounds)),
+)
+"""The columns of the comparison with the peer (:class:`SimSecondsRow`)."""

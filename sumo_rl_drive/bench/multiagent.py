@@ -1,5 +1,6 @@
-"""``sumo-rl-drive bench --multiagent``: agent-steps per second of the multi-agent tasks for
-several numbers of cars, beside the single-agent task each is built from, in one run.
+"""``sumo-rl-drive bench multiagent`` (or ``bench --multiagent``): agent-steps per second of
+the multi-agent tasks for several numbers of cars, beside the single-agent task each is built
+from, in one run.
 
 Random actions (or, with ``policy="baseline"``, every car driven by its classical controller,
 whose own time is not counted: cars then stay on the road, so N cars are live most of the
@@ -11,11 +12,13 @@ so the mean number of live cars per step is below N: it is reported beside each 
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
 
+from sumo_rl_drive.bench.common import Column, Row, interleaved, median_row
 from sumo_rl_drive.multiagent import SINGLE_AGENT_TASK as PAIRS
 
 AGENTS = (1, 2, 4, 8, 16)
@@ -23,9 +26,11 @@ WARMUP_STEPS = 30
 
 
 @dataclass(frozen=True)
-class AgentStepRow:
+class AgentStepRow(Row):
     """One measurement: ``agents`` cars (0: a single-agent DrivingEnv; its ``task`` is the
     single-agent task, or the multi-agent task whose scenario it runs with one car)."""
+
+    DERIVED = ("agent_step_us", "agent_step_cpu_us", "agent_steps_per_s", "mean_live")
 
     task: str
     agents: int
@@ -51,20 +56,13 @@ class AgentStepRow:
 
     @property
     def agent_steps_per_s(self) -> float:
+        """Agent-steps per second of time in step() [steps/s]."""
         return self.agent_steps / self.step_seconds
 
     @property
     def mean_live(self) -> float:
         """Live cars per env step, on average."""
         return self.agent_steps / self.env_steps
-
-    def as_dict(self) -> dict[str, float | int | str]:
-        d: dict[str, float | int | str] = dict(asdict(self))
-        d["agent_step_us"] = self.agent_step_us
-        d["agent_step_cpu_us"] = self.agent_step_cpu_us
-        d["agent_steps_per_s"] = self.agent_steps_per_s
-        d["mean_live"] = self.mean_live
-        return d
 
 
 def _single_env(task: str) -> Any:
@@ -198,7 +196,7 @@ def bench_multi(
 
 
 def bench_multiagent(
-    tasks: list[str] | None = None,
+    tasks: Sequence[str] | None = None,
     agents: tuple[int, ...] = AGENTS,
     agent_steps: int = 3000,
     seed: int = 0,
@@ -207,78 +205,52 @@ def bench_multiagent(
 ) -> list[AgentStepRow]:
     """Per multi-agent task: its single-agent task, a single-agent env on its scenario, then
     each number of cars; ``rounds`` times interleaved (round r seeded ``seed + r``), the row
-    of median CPU cost per agent-step kept."""
+    of median CPU cost per agent-step kept (for an even count the upper middle one)."""
     plan: list[tuple[str, int]] = []
     for task in tasks or list(PAIRS):
         plan += [(PAIRS[task], 0), (task, 0), *((task, n) for n in agents)]
-    measured: dict[tuple[str, int], list[AgentStepRow]] = {k: [] for k in plan}
-    for r in range(rounds):
-        for task, n in plan:
-            row = (
-                bench_single(task, agent_steps, seed + r, policy)
-                if n == 0
-                else bench_multi(task, n, agent_steps, seed + r, policy)
-            )
-            measured[(task, n)].append(row)
-    return [
-        sorted(measured[k], key=lambda row: row.agent_step_cpu_us)[len(measured[k]) // 2]
-        for k in plan
-    ]
+
+    def measure(key: tuple[str, int], r: int) -> AgentStepRow:
+        task, n = key
+        if n == 0:
+            return bench_single(task, agent_steps, seed + r, policy)
+        return bench_multi(task, n, agent_steps, seed + r, policy)
+
+    measured = interleaved(plan, rounds, measure)
+    return [median_row(measured[k], key=lambda row: row.agent_step_cpu_us, high=True) for k in plan]
 
 
-def print_rows(rows: list[AgentStepRow], console: Any, policy: Policy = "random") -> None:
-    """The table of ``bench --multiagent``: per multi-agent task, the single-agent task, a
-    single-agent env on the multi-agent scenario ("single, same scenario") and each N; "×"
-    is the CPU cost per agent-step over that of the single-agent env on the same scenario."""
-    from rich.table import Table
-
-    t = Table(
-        title=f"agent-steps per second, {DRIVERS[policy]} (one process; resets timed apart); "
+def title(policy: Policy = "random") -> str:
+    """The title of the table."""
+    return (
+        f"agent-steps per second, {DRIVERS[policy]} (one process; resets timed apart); "
         "×: CPU per agent-step ÷ a single-agent env's on the same scenario"
     )
-    for col in (
-        "task", "cars", "mean live", "agent-steps/s", "µs per agent-step", "CPU µs", "×",
-        "resets",
-    ):  # fmt: skip
-        t.add_column(col, justify="right")
+
+
+def columns(rows: Sequence[AgentStepRow]) -> tuple[Column, ...]:
+    """The columns of the table: per multi-agent task, the single-agent task, a single-agent
+    env on the multi-agent scenario ("single, same scenario") and each N; "×" is the CPU cost
+    per agent-step over that of the single-agent env on the same scenario (in ``rows``)."""
     same = {r.task: r.agent_step_cpu_us for r in rows if r.agents == 0 and r.task in PAIRS}
     block = {single: multi for multi, single in PAIRS.items()}
-    for r in rows:
-        kind = str(r.agents)
+
+    def kind(r: AgentStepRow) -> str:
         if r.agents == 0:
-            kind = "single, same scenario" if r.task in PAIRS else "single-agent task"
+            return "single, same scenario" if r.task in PAIRS else "single-agent task"
+        return str(r.agents)
+
+    def times(r: AgentStepRow) -> str:
         base = same.get(r.task if r.task in PAIRS else block.get(r.task, ""), 0.0)
-        t.add_row(
-            r.task, kind, f"{r.mean_live:.1f}", f"{r.agent_steps_per_s:,.0f}",
-            f"{r.agent_step_us:.0f}", f"{r.agent_step_cpu_us:.0f}",
-            f"{r.agent_step_cpu_us / base:.2f}" if base else "", str(r.resets),
-        )  # fmt: skip
-    console.print(t)
+        return f"{r.agent_step_cpu_us / base:.2f}" if base else ""
 
-
-def run_cli(args: Any, console: Any) -> int:
-    """``sumo-rl-drive bench --multiagent`` (``args``: the bench command's arguments)."""
-    import json
-    from pathlib import Path
-
-    from sumo_rl_drive.errors import ConfigError
-
-    tasks = [t.split("/")[-1] for t in args.multiagent_tasks]
-    unknown = [t for t in tasks if t not in PAIRS]
-    if unknown:
-        raise ConfigError(
-            f"unknown multi-agent task(s) {', '.join(unknown)}; known: {', '.join(PAIRS)}"
-        )
-    if any(n < 1 or n > 16 for n in args.agents):
-        raise ConfigError(f"bench --agents: numbers of cars from 1 to 16, got {args.agents}")
-    rows = bench_multiagent(
-        tasks, tuple(args.agents), agent_steps=args.steps, rounds=args.rounds,
-        policy=args.multiagent_policy,
-    )  # fmt: skip
-    print_rows(rows, console, args.multiagent_policy)
-    if args.json:
-        Path(args.json).write_text(
-            json.dumps({"multiagent": [r.as_dict() for r in rows]}, indent=1)
-        )
-        console.print(f"wrote {args.json}")
-    return 0
+    return (
+        Column("task", "task"),
+        Column("cars", kind),
+        Column("mean live", "mean_live", ".1f"),
+        Column("agent-steps/s", "agent_steps_per_s", ",.0f"),
+        Column("µs per agent-step", "agent_step_us", ".0f"),
+        Column("CPU µs", "agent_step_cpu_us", ".0f"),
+        Column("×", times),
+        Column("resets", "resets"),
+    )

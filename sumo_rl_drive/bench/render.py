@@ -1,4 +1,5 @@
-"""Cost of rendering: per observation, per RGB frame, and of building the static layers.
+"""Cost of rendering (``sumo-rl-drive bench render``): per observation, per RGB frame, and of
+building the static layers.
 
 The figures are machine-dependent; a bare ``cv2.warpAffine`` of the same 84 x 84 crop is
 measured in the same run as the baseline, so the Python overhead on top of OpenCV can be read
@@ -10,21 +11,24 @@ from __future__ import annotations
 import statistics
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
+from sumo_rl_drive.bench.common import Column, Row
 from sumo_rl_drive.render.renderer import TopDownRenderer, Vehicles
 from sumo_rl_drive.render.static_layer import clear_render_cache
 from sumo_rl_drive.render.view import DEFAULT_VIEW, ViewConfig
 
-__all__ = ["RenderCost", "measure_render_cost"]
+__all__ = ["COLUMNS", "RenderCost", "measure_render_cost"]
 
 
 @dataclass(frozen=True)
-class RenderCost:
+class RenderCost(Row):
     """Measured rendering costs on one map (medians over batches)."""
+
+    DERIVED = ("observations_per_s", "overhead_vs_warp")
 
     network: str
     vehicles: int  # other vehicles in view per frame
@@ -37,11 +41,15 @@ class RenderCost:
     layer_build_ms: float  # rasterising both static layers from scratch [ms]
     layer_mb: float  # memory of both static layers [MB]
 
-    def as_dict(self) -> dict[str, object]:
-        d = asdict(self)
-        d["observations_per_s"] = 1e6 / self.observation_us
-        d["overhead_vs_warp"] = self.observation_us / self.warp_only_us
-        return d
+    @property
+    def observations_per_s(self) -> float:
+        """Observations (with ``vehicles`` boxes) per second [1/s]."""
+        return 1e6 / self.observation_us
+
+    @property
+    def overhead_vs_warp(self) -> float:
+        """An observation's time over the bare ``cv2.warpAffine``'s."""
+        return self.observation_us / self.warp_only_us
 
 
 def _median_us(fn: Callable[[int], object], n: int, batches: int = 7) -> float:
@@ -163,6 +171,15 @@ def measure_render_cost(
         layer_build_ms=build_ms,
         layer_mb=renderer.memory_bytes() / 1e6,
     )
+
+
+COLUMNS = (
+    Column("network", "network"),
+    Column("observation 84x84 [µs]", "observation_us", ".0f"),
+    Column("RGB frame 480x480 [ms]", lambda c: c.frame_us / 1000, ".2f"),
+    Column("warpAffine alone [µs]", "warp_only_us", ".0f"),
+)
+"""The columns of the table (:class:`RenderCost`)."""
 
 
 if __name__ == "__main__":

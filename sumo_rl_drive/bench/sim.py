@@ -1,4 +1,5 @@
-"""Benchmarks of the simulation layer: reset time and traffic step cost per map.
+"""Benchmarks of the simulation layer (``sumo-rl-drive bench sim``): reset time and traffic
+step cost per map, and the cost of the candidate reset mechanisms.
 
 Every figure comes with a baseline measured in the same run (bare ``libsumo.simulationStep``
 on the same network without vehicles), so results are read as ratios, not as absolute
@@ -10,19 +11,36 @@ from __future__ import annotations
 import statistics
 import time
 from collections.abc import Callable, Iterator
-from dataclasses import asdict, dataclass
-from typing import TypeVar
+from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_rl_drive.bench.envs import EnvBenchRow, bench_env, warm_up
-from sumo_rl_drive.errors import ConfigError
+from sumo_rl_drive.bench.common import Column, Row, median_row
+from sumo_rl_drive.bench.envs import EnvBenchRow as EnvBenchRow
+from sumo_rl_drive.bench.envs import PeerComparison as PeerComparison
+from sumo_rl_drive.bench.peers import PeerBenchRow as PeerBenchRow
 from sumo_rl_drive.sim import BUNDLED_MAPS, SumoSession, SumoSessionError, TrafficConfig
+
+__all__ = [
+    "RESET_OPTION_COLUMNS",
+    "SIM_COLUMNS",
+    "ResetOptionRow",
+    "SimBenchRow",
+    "bench_reset_options",
+    "bench_sim",
+]
+
+# EnvBenchRow, PeerComparison (bench.envs), PeerBenchRow (bench.peers) and _median_row
+# (bench.common.median_row) stay importable from here, where they were, for
+# tests/cli/test_cli.py.
+_median_row = median_row
 
 
 @dataclass(frozen=True)
-class SimBenchRow:
+class SimBenchRow(Row):
     """One map's figures."""
+
+    DERIVED = ("traffic_steps_per_s", "traffic_vs_empty")
 
     network: str
     reset_ms: float  # median time of a reset without traffic [ms]
@@ -33,13 +51,13 @@ class SimBenchRow:
 
     @property
     def traffic_steps_per_s(self) -> float:
+        """Engine steps with traffic per second [steps/s]."""
         return 1e6 / self.traffic_step_us
 
-    def as_dict(self) -> dict[str, float | int | str]:
-        d = asdict(self)
-        d["traffic_steps_per_s"] = self.traffic_steps_per_s
-        d["traffic_vs_empty"] = self.traffic_step_us / self.empty_step_us
-        return d
+    @property
+    def traffic_vs_empty(self) -> float:
+        """The traffic step's time over the empty step's."""
+        return self.traffic_step_us / self.empty_step_us
 
 
 def _median_ms(fn: Callable[[], object], n: int) -> float:
@@ -87,7 +105,7 @@ def bench_sim(
 
 
 @dataclass(frozen=True)
-class ResetOptionRow:
+class ResetOptionRow(Row):
     """Cost of one way of getting a clean episode state [ms] (median), and what it gives."""
 
     network: str
@@ -180,126 +198,23 @@ def _reset_options_on(name: str, repeats: int, vehicles: int) -> list[ResetOptio
     return rows
 
 
-@dataclass(frozen=True)
-class PeerBenchRow:
-    """A peer simulator measured in the same run (random actions)."""
+SIM_COLUMNS = (
+    Column("network", "network"),
+    Column("reset [ms]", "reset_ms", ".2f"),
+    Column("reset+traffic [ms]", "reset_traffic_ms", ".2f"),
+    Column("vehicles", "vehicles"),
+    Column("empty step [µs]", "empty_step_us", ".1f"),
+    Column("traffic step [µs]", "traffic_step_us", ".1f"),
+    Column("steps/s", "traffic_steps_per_s", ",.0f"),
+    Column("× empty", "traffic_vs_empty", ".1f"),
+)
+"""The columns of the simulation-layer table (:class:`SimBenchRow`)."""
 
-    name: str
-    steps_per_s: float
-    step_seconds: float  # simulated time per step [s]
-
-    @property
-    def sim_seconds_per_s(self) -> float:
-        """Simulated seconds per wall-clock second."""
-        return self.steps_per_s * self.step_seconds
-
-
-def bench_highway_env(steps: int = 200, seed: int = 0) -> PeerBenchRow | None:
-    """highway-env's ``highway-fast-v0`` with its 84x84x4 grayscale observation, or None when
-    highway-env (the ``peers`` extra) is not installed."""
-    import importlib.util
-    import os
-
-    if importlib.util.find_spec("highway_env") is None:
-        return None
-    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
-    import gymnasium as gym
-    import highway_env  # noqa: F401  (registers its envs)
-
-    config = {
-        "observation": {
-            "type": "GrayscaleObservation",
-            "observation_shape": (84, 84),
-            "stack_size": 4,
-            "weights": [0.2989, 0.5870, 0.1140],
-            "scaling": 1.75,
-        },
-    }
-    env = gym.make("highway-fast-v0", config=config)
-    try:
-        env.action_space.seed(seed)
-        warm_up(env, seed + 1)
-        env.reset(seed=seed)
-        step_time, done = 0.0, 0
-        while done < steps:
-            action = env.action_space.sample()
-            t = time.perf_counter()
-            _, _, term, trunc, _ = env.step(action)
-            step_time += time.perf_counter() - t
-            done += 1
-            if term or trunc:
-                env.reset()
-        cfg = env.unwrapped.config  # type: ignore[attr-defined]
-        seconds = 1.0 / float(cfg["policy_frequency"])
-    finally:
-        env.close()
-    return PeerBenchRow(
-        "highway-env highway-fast-v0 (84x84x4 grayscale)", steps / step_time, seconds
-    )
-
-
-@dataclass(frozen=True)
-class PeerComparison:
-    """Our envs against the peer, measured in interleaved rounds (peer, then every env, per
-    round), so that a slow spell of the machine hits both sides alike.
-
-    Attributes:
-        envs: per task, the round with the median step time.
-        peer: the peer's round with the median throughput, or None when it is not installed.
-        env_rounds: per task, steps/s of every round.
-        peer_rounds: the peer's steps/s of every round.
-    """
-
-    envs: list[EnvBenchRow]
-    peer: PeerBenchRow | None
-    env_rounds: dict[str, list[float]]
-    peer_rounds: list[float]
-
-    def ratios(self, task: str) -> list[float]:
-        """Simulated seconds per second of ``task`` over the peer's, round by round."""
-        if self.peer is None:
-            return []
-        step_s = self.peer.step_seconds
-        return [
-            0.1 * ours / (peer * step_s)
-            for ours, peer in zip(self.env_rounds[task], self.peer_rounds, strict=True)
-        ]
-
-    def median_ratio(self, task: str) -> float:
-        """The median over the rounds of :meth:`ratios` (NaN without the peer)."""
-        r = self.ratios(task)
-        return statistics.median(r) if r else float("nan")
-
-
-def bench_against_peer(
-    tasks: list[str], steps: int = 3000, rounds: int = 3, peer: bool = True
-) -> PeerComparison:
-    """Time every task (and highway-env's ``highway-fast-v0`` when ``peer`` and installed)
-    ``rounds`` times, interleaved; round ``r`` uses seed ``r``."""
-    if rounds < 1:
-        raise ConfigError(f"rounds must be >= 1, got {rounds}")
-    per_task: dict[str, list[EnvBenchRow]] = {t: [] for t in tasks}
-    peers: list[PeerBenchRow] = []
-    for r in range(rounds):
-        if peer:
-            got = bench_highway_env(seed=r)
-            if got is not None:
-                peers.append(got)
-        for t in tasks:
-            per_task[t].append(bench_env(t, steps=steps, seed=r))
-    envs = [_median_row(per_task[t], key=lambda row: row.step_us) for t in tasks]
-    return PeerComparison(
-        envs=envs,
-        peer=_median_row(peers, key=lambda row: row.steps_per_s) if peers else None,
-        env_rounds={t: [row.steps_per_s for row in per_task[t]] for t in tasks},
-        peer_rounds=[row.steps_per_s for row in peers],
-    )
-
-
-_Row = TypeVar("_Row")
-
-
-def _median_row(rows: list[_Row], key: Callable[[_Row], float]) -> _Row:
-    """The row whose ``key`` is the median (the lower middle one for an even count)."""
-    ordered = sorted(rows, key=key)
-    return ordered[(len(ordered) - 1) // 2]
+RESET_OPTION_COLUMNS = (
+    Column("network", "network", justify="left"),
+    Column("option", "option", justify="left"),
+    Column("median [ms]", "median_ms", ".2f", justify="left"),
+    Column("t = 0", "time_zero", justify="left"),
+    Column("re-seeds SUMO", "reseeds_sumo", justify="left"),
+)
+"""The columns of the reset-mechanism table (:class:`ResetOptionRow`)."""

@@ -1,12 +1,13 @@
 """Soak benchmark: a long run of one task with random actions and resets, watching memory.
 
-``sumo-rl-drive bench --soak`` steps a task (default AdaptiveCombinedControlPixels-v0: pixels,
-three stacked frames, a front vehicle) ``steps`` times with seeded random actions, resetting
-after every termination or truncation, and samples the resident set size (RSS) of this
-process and of its child processes (a SUMO worker, where there is one) every
-``sample_every`` steps. It reports the growth from the first sample after ``warmup`` steps
-(caches, JIT compilation and allocator pools fill early) to the end, the largest value, the
-speed and the first error, if any. It is not a test: one million steps take tens of minutes.
+``sumo-rl-drive bench soak`` (or ``bench --soak``) steps a task (default
+AdaptiveCombinedControlPixels-v0: pixels, three stacked frames, a front vehicle) ``steps`` times
+with seeded random actions, resetting after every termination or truncation, and samples the
+resident set size (RSS) of this process and of its child processes (a SUMO worker, where there
+is one) every ``sample_every`` steps. It reports the growth from the first sample after
+``warmup`` steps (caches, JIT compilation and allocator pools fill early) to the end, the
+largest value, the speed and the first error, if any. It is not a test: one million steps take
+tens of minutes.
 """
 
 from __future__ import annotations
@@ -14,9 +15,11 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+from sumo_rl_drive.bench.common import Row
 
 DEFAULT_TASK = "AdaptiveCombinedControlPixels-v0"
 _PAGE = os.sysconf("SC_PAGE_SIZE") if hasattr(os, "sysconf") else 4096
@@ -58,8 +61,8 @@ def tree_rss_mb(pid: int | None = None) -> float:
     return sum(_rss_bytes(p) for p in [root, *_children(root)]) / 1e6
 
 
-@dataclass
-class SoakSample:
+@dataclass(frozen=True)
+class SoakSample(Row):
     """Memory and progress at one point of the run."""
 
     step: int
@@ -68,9 +71,11 @@ class SoakSample:
     rss_mb: float  # this process and its children [MB]
 
 
-@dataclass
-class SoakResult:
-    """What a soak run found."""
+@dataclass(frozen=True)
+class SoakResult(Row):
+    """What a soak run found (its row)."""
+
+    DERIVED = ("growth_mb", "steps_per_s")
 
     task: str
     steps: int  # steps done (fewer than asked only after an error)
@@ -90,13 +95,8 @@ class SoakResult:
 
     @property
     def steps_per_s(self) -> float:
+        """Steps per second over the whole run [steps/s]."""
         return self.steps / self.seconds if self.seconds > 0 else 0.0
-
-    def as_dict(self) -> dict[str, Any]:
-        d = asdict(self)
-        d["growth_mb"] = self.growth_mb
-        d["steps_per_s"] = self.steps_per_s
-        return d
 
 
 def soak(

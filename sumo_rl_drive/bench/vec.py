@@ -1,11 +1,11 @@
 """What several envs over several cores give: vectorised envs against one env in this process.
 
-``sumo-rl-drive bench --vec`` steps each task's envs with seeded random actions, resets
-inside the timed loop (SB3's VecEnvs reset an env when its episode ends, as a learner sees
-them), in interleaved rounds (every configuration of a task once per round, so a slow spell of
-the machine hits them alike), and reports each configuration's env-steps per second (all envs
-together, wall clock) and its ratio to one env in this process, both the median over the
-rounds:
+``sumo-rl-drive bench vec`` (or ``bench --vec``) steps each task's envs with seeded random
+actions, resets inside the timed loop (SB3's VecEnvs reset an env when its episode ends, as a
+learner sees them), in interleaved rounds (every configuration of a task once per round, so a
+slow spell of the machine hits them alike), and reports each configuration's env-steps per
+second (all envs together, wall clock) and its ratio to one env in this process, both the
+median over the rounds:
 
 - one env in this process (SB3 ``DummyVecEnv``): the baseline;
 - SB3's ``SubprocVecEnv`` with 2 workers (one pipe round trip per env and step);
@@ -19,14 +19,14 @@ the scheduler, so other work on the cores shows up as a lower ratio.
 
 from __future__ import annotations
 
-import statistics
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from sumo_rl_drive.bench.common import Column, Row, interleaved, median, ratios
 from sumo_rl_drive.envs.tasks.lane_keeping import LaneKeepingEnv, LaneKeepingPixelsEnv
 
 DEFAULT_TASKS = (LaneKeepingEnv.TASK, LaneKeepingPixelsEnv.TASK)
@@ -83,7 +83,7 @@ def _steps_per_second(make: Callable[[], Any], env_steps: int, seed: int) -> flo
 
 
 @dataclass(frozen=True)
-class VecRow:
+class VecRow(Row):
     """One configuration of one task (medians over the rounds)."""
 
     task: str
@@ -93,28 +93,33 @@ class VecRow:
     ratio: float
     """steps/s against one env in this process, the median of the rounds' ratios"""
 
-    def as_dict(self) -> dict[str, Any]:
-        """The row as a JSON-ready dict."""
-        return asdict(self)
-
 
 def bench_vec(
     tasks: Sequence[str] = DEFAULT_TASKS, env_steps: int = 3000, rounds: int = 3, seed: int = 0
 ) -> list[VecRow]:
     """Time every configuration of every task, ``rounds`` interleaved rounds of ``env_steps``
     env-steps each; the rows in task order, the baseline first."""
-    samples: dict[tuple[str, str], list[float]] = {}
-    for _ in range(rounds):
-        for task in tasks:
-            for name, make in _configurations(task).items():
-                samples.setdefault((task, name), []).append(
-                    _steps_per_second(make, env_steps, seed)
-                )
+    configurations = {
+        (task, name): make for task in tasks for name, make in _configurations(task).items()
+    }
+    samples = interleaved(
+        list(configurations),
+        rounds,
+        lambda key, _round: _steps_per_second(configurations[key], env_steps, seed),
+    )
     rows = []
-    for task in tasks:
-        base = samples[task, BASELINE]
-        for name in _configurations(task):
-            values = samples[task, name]
-            ratios = [v / b for v, b in zip(values, base, strict=True)]
-            rows.append(VecRow(task, name, statistics.median(values), statistics.median(ratios)))
+    for task, name in configurations:
+        values = samples[task, name]
+        rows.append(
+            VecRow(task, name, median(values), median(ratios(values, samples[task, BASELINE])))
+        )
     return rows
+
+
+COLUMNS = (
+    Column("task", "task"),
+    Column("configuration", "configuration"),
+    Column("env-steps/s", "steps_per_s", ",.0f"),
+    Column("×", "ratio", ".2f"),
+)
+"""The columns of the table (:class:`VecRow`)."""

@@ -1,320 +1,455 @@
-"""``sumo-rl-drive bench``: the benchmarks (speed against a baseline measured in the same run)."""
+"""``sumo-rl-drive bench``: the benchmarks (speed against a baseline measured in the same run).
+
+``sumo-rl-drive bench BENCHMARK [options]`` runs one benchmark of :data:`BENCHMARKS` (sim,
+envs, vec, isolation, soak, multiagent, render, training); ``--json PATH`` writes its rows in
+the envelope every benchmark shares (:class:`sumo_rl_drive.bench.common.Report`).
+``sumo-rl-drive bench`` alone does what it always did: the envs with the peer comparison, the
+simulation layer and the renderer. The old flags that ran a benchmark instead (``--soak``,
+``--vec``, ``--isolation``, ``--multiagent``) and their prefixed options are aliases
+(:data:`ALIASES`): such a command line resolves to the same :class:`Call` as its subcommand's.
+"""
 
 from __future__ import annotations
 
 import argparse
-import json
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
-from rich.table import Table
-
+from sumo_rl_drive.bench.common import Report, check_rounds, table
+from sumo_rl_drive.bench.soak import DEFAULT_TASK as SOAK_TASK
 from sumo_rl_drive.cli.common import check_tasks, console, validated
+from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.errors import ConfigError
+from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
+from sumo_rl_drive.multiagent import SINGLE_AGENT_TASK as PAIRS
+from sumo_rl_drive.sim import BUNDLED_MAPS
+
+Settings = dict[str, Any]
+"""A benchmark's arguments by name, checked (what its JSON file records as ``settings``)."""
+Option = tuple[tuple[str, ...], dict[str, Any]]
+"""An option as ``add_argument`` takes it: the flags and the keywords."""
+Run = Callable[[Settings, Report], int]
 
 
-def _cmd_soak(args: argparse.Namespace) -> int:
+def _o(*flags: str, **kwargs: Any) -> Option:
+    return flags, kwargs
+
+
+def _tasks(default: Iterable[str] | None, what: str) -> Option:
+    listed = None if default is None else list(default)
+    return _o("--tasks", nargs="*", default=listed, metavar="TASK", help=what)
+
+
+def _steps(default: int, what: str) -> Option:
+    return _o("--steps", type=int, default=default, help=f"{what} (default {default:,})")
+
+
+def _maps(default: Sequence[str]) -> Option:
+    return _o("--maps", nargs="*", default=list(default), metavar="MAP")
+
+
+ROUNDS = _o("--rounds", type=int, default=3, help="interleaved rounds; the median is shown")
+DENSITY = _o("--density", type=float, default=2.0, help="traffic [veh/km/lane]")
+NO_PEERS = _o("--no-peers", dest="peers", action="store_false", help="skip highway-env")
+RESET_OPTIONS = _o("--reset-options", action="store_true", help="also time the reset mechanisms")
+ISOLATION = ("auto", "process", "inprocess")
+POLICIES = ("random", "baseline")
+AGENTS = [1, 2, 4, 8, 16]
+JSON = _o("--json", metavar="PATH", help="also write the results to this JSON file")
+
+
+@dataclass(frozen=True)
+class Benchmark:
+    """A subcommand: its help line, its options, how it checks their values, what it runs."""
+
+    help: str
+    options: tuple[Option, ...]
+    check: Callable[[Settings], Settings]
+    run: Run
+
+
+BENCHMARKS: dict[str, Benchmark] = {}
+"""The subcommands of ``sumo-rl-drive bench``, in the order ``bench --help`` lists them."""
+
+
+def _as_is(s: Settings) -> Settings:
+    return s
+
+
+def _benchmark(
+    name: str, help: str, options: tuple[Option, ...], check: Callable[[Settings], Settings]
+) -> Callable[[Run], Run]:
+    def register(run: Run) -> Run:
+        BENCHMARKS[name] = Benchmark(help, options, check, run)
+        return run
+
+    return register
+
+
+# -- each benchmark: how it checks its settings, and its run (tables printed, rows added) --
+
+
+def _sim_check(s: Settings, what: str = "bench sim --density") -> Settings:
+    from sumo_rl_drive.sim import TrafficConfig
+
+    validated(TrafficConfig, what, density=s["density"])
+    return s
+
+
+def _runs_check(s: Settings) -> Settings:
+    check_tasks(s["tasks"])
+    check_rounds(s["rounds"])
+    return s
+
+
+def _vec_check(s: Settings) -> Settings:
+    from sumo_rl_drive.bench.vec import DEFAULT_TASKS
+
+    return _runs_check({**s, "tasks": list(s["tasks"] or DEFAULT_TASKS)})
+
+
+def _isolation_check(s: Settings) -> Settings:
+    if s["train_steps"] < 0:
+        raise ConfigError(f"bench isolation --train-steps: at least 0, got {s['train_steps']}")
+    return _runs_check(s)
+
+
+def _soak_check(s: Settings) -> Settings:
+    check_tasks([s["task"]])
+    return s
+
+
+def _multiagent_check(s: Settings) -> Settings:
+    s = {**s, "tasks": [t.split("/")[-1] for t in s["tasks"]], "agents": list(s["agents"])}
+    unknown = [t for t in s["tasks"] if t not in PAIRS]
+    if unknown:
+        known = ", ".join(PAIRS)
+        raise ConfigError(f"unknown multi-agent task(s) {', '.join(unknown)}; known: {known}")
+    if any(n < 1 or n > 16 for n in s["agents"]):
+        raise ConfigError(f"bench --agents: numbers of cars from 1 to 16, got {s['agents']}")
+    check_rounds(s["rounds"])
+    return s
+
+
+def _training_check(s: Settings) -> Settings:
+    import gymnasium as gym
+
+    from sumo_rl_drive.algos import ALGORITHMS
+
+    s = {**s, "algos": list(s["algos"] or ALGORITHMS)}
+    unknown = [name for name in s["algos"] if name not in ALGORITHMS]
+    if unknown:
+        known = ", ".join(ALGORITHMS)
+        raise ConfigError(f"unknown algorithm(s) {', '.join(unknown)}; known: {known}")
+    try:
+        gym.spec(s["env"])
+    except gym.error.Error as exc:
+        raise ConfigError(f"bench training --env: {exc}") from None
+    if s["steps"] < 1:
+        raise ConfigError(f"bench training --steps: at least 1, got {s['steps']}")
+    return s
+
+
+@_benchmark(
+    "sim", "reset time and traffic step cost per map, against an empty step",
+    (_maps(BUNDLED_MAPS), _o("--resets", type=int, default=30, help="timed resets per map"),
+     _steps(3000, "timed simulation steps per map"), DENSITY, RESET_OPTIONS),
+    _sim_check,
+)  # fmt: skip
+def _sim(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import sim
+    from sumo_rl_drive.sim import TrafficConfig
+
+    if s["reset_options"]:
+        opts = sim.bench_reset_options(tuple(s["maps"]))
+        title = "reset mechanisms (median, after 40 vehicles drove 50 steps)"
+        console.print(table(title, sim.RESET_OPTION_COLUMNS, opts))
+        report.add("reset_options", opts)
+    traffic = TrafficConfig(density=s["density"])
+    rows = sim.bench_sim(tuple(s["maps"]), resets=s["resets"], steps=s["steps"], traffic=traffic)
+    console.print(table("simulation layer (one process)", sim.SIM_COLUMNS, rows))
+    report.add("sim", rows)
+    return 0
+
+
+@_benchmark(
+    "envs", "every task's throughput against its SUMO floor, and highway-env's",
+    (_tasks(ENVS, "registered tasks"), _steps(3000, "timed env steps per task and round"),
+     ROUNDS, NO_PEERS),
+    _runs_check,
+)  # fmt: skip
+def _envs(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import envs
+
+    c = envs.bench_against_peer(s["tasks"], steps=s["steps"], rounds=s["rounds"], peer=s["peers"])
+    title = (
+        f"environments, random actions (one process; median of {s['rounds']} rounds; "
+        "floor: moveToXY + simulationStep with as many vehicles in SUMO, same run)"
+    )
+    console.print(table(title, envs.ENV_COLUMNS, c.envs))
+    report.add("envs", c.env_dicts())
+    if s["peers"] and c.peer is None:
+        console.print("highway-env not installed (pip extra 'peers'): no peer comparison")
+    elif c.peer is not None:
+        title = "simulated seconds per wall-clock second (rounds interleaved with the peer)"
+        console.print(table(title, envs.SIM_SECONDS_COLUMNS, c.sim_seconds_rows()))
+        report.add("peers", c.sim_seconds_rows())
+    return 0
+
+
+@_benchmark(
+    "vec", "vectorised envs (SubprocVecEnv, make_vec_env) against one env here",
+    (_tasks(None, "(default: LaneKeeping-v0 and its pixel variant)"),
+     _steps(3000, "env-steps per configuration and round"), ROUNDS),
+    _vec_check,
+)  # fmt: skip
+def _vec(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import vec
+
+    rows = vec.bench_vec(s["tasks"], env_steps=s["steps"], rounds=s["rounds"])
+    title = (f"vectorised envs against one env in this process (random actions, resets "
+             f"included, median of {s['rounds']} interleaved rounds)")  # fmt: skip
+    console.print(table(title, vec.COLUMNS, rows))
+    report.add("vec", rows)
+    return 0
+
+
+@_benchmark(
+    "isolation", "the tasks with SUMO in this process, in a worker, as a WorkerEnv",
+    (_tasks(ENVS, "registered tasks"), _steps(3000, "timed env steps per task, mode and round"),
+     ROUNDS, _o("--train-steps", type=int, default=0, help="also time N steps of SAC and DQN")),
+    _isolation_check,
+)  # fmt: skip
+def _isolation(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import isolation
+    from sumo_rl_drive.bench.training import bench_training
+
+    rows = isolation.bench_isolation(s["tasks"], steps=s["steps"], rounds=s["rounds"])
+    title = ("SUMO in a worker process, and the whole env in one (WorkerEnv), against in this "
+             f"process (random actions, median of {s['rounds']} interleaved rounds) "
+             "[µs per step]")  # fmt: skip
+    console.print(table(title, isolation.COLUMNS, rows))
+    report.add("isolation", rows)
+    for algo in ("sac", "dqn") if s["train_steps"] else ():
+        tr = bench_training(algo=algo, steps=s["train_steps"], rounds=s["rounds"])
+        console.print(
+            f"{algo} on {tr.task}, {tr.steps} steps: {tr.inprocess_s:.1f} s in this "
+            f"process, {tr.process_s:.1f} s with a worker (× {tr.ratio:.2f})"
+        )
+        report.add("isolation_training", [tr])
+    return 0
+
+
+@_benchmark(
+    "soak", "a long run of one task with resets, reporting memory growth",
+    (_o("--task", default=SOAK_TASK), _steps(1_000_000, "env steps in all"),
+     _o("--isolation", choices=ISOLATION, default="auto", help="the env's sim_isolation")),
+    _soak_check,
+)  # fmt: skip
+def _soak(s: Settings, report: Report) -> int:
     from sumo_rl_drive.bench.soak import format_sample, soak, summary
 
-    console.print(f"soak: {args.soak_steps:,} steps of {args.soak_task}, random actions")
-    kwargs = {} if args.soak_isolation == "auto" else {"sim_isolation": args.soak_isolation}
-    result = soak(
-        args.soak_task,
-        args.soak_steps,
-        progress=lambda s: console.print(format_sample(s)),
-        **kwargs,
-    )
+    console.print(f"soak: {s['steps']:,} steps of {s['task']}, random actions")
+    kwargs = {} if s["isolation"] == "auto" else {"sim_isolation": s["isolation"]}
+    result = soak(s["task"], s["steps"], progress=lambda x: console.print(format_sample(x)),
+                  **kwargs)  # fmt: skip
     console.print(summary(result))
-    if args.json:
-        Path(args.json).write_text(json.dumps(result.as_dict(), indent=1))
-        console.print(f"wrote {args.json}")
+    report.add("soak", [result])
     return 0 if result.error is None else 1
 
 
-def _cmd_isolation(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.bench.isolation import bench_isolation, bench_training
+@_benchmark(
+    "multiagent", "agent-steps/s of the multi-agent tasks beside their single tasks",
+    (_tasks(MULTIAGENT_ENVS, "multi-agent tasks"),
+     _o("--agents", nargs="*", type=int, default=AGENTS, help="numbers of cars (1 to 16)"),
+     _o("--policy", choices=POLICIES, default="random",
+        help="random actions, or each car driven by its baseline controller (not timed)"),
+     _steps(3000, "agent-steps per measurement"), ROUNDS),
+    _multiagent_check,
+)  # fmt: skip
+def _multiagent(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import multiagent
 
-    rows = bench_isolation(list(args.tasks), steps=args.steps, rounds=args.rounds)
-    t = Table(
-        title=f"SUMO in a worker process, and the whole env in one (WorkerEnv), against in this "
-        f"process (random actions, median of {args.rounds} interleaved rounds) [µs per step]"
-    )
-    for col in (
-        "task", "step", "SUMO in worker", "×", "env in worker", "×",
-        "with resets", "SUMO in worker", "×", "env in worker", "×",
-    ):  # fmt: skip
-        t.add_column(col, justify="right")
-    for r in rows:
-        t.add_row(
-            r.task, f"{r.inprocess_step_us:.0f}", f"{r.process_step_us:.0f}",
-            f"{r.step_ratio:.2f}", f"{r.worker_env_step_us:.0f}",
-            f"{r.worker_env_step_ratio:.2f}", f"{r.inprocess_loop_us:.0f}",
-            f"{r.process_loop_us:.0f}", f"{r.loop_ratio:.2f}", f"{r.worker_env_loop_us:.0f}",
-            f"{r.worker_env_loop_ratio:.2f}",
-        )  # fmt: skip
-    console.print(t)
-    results: dict[str, object] = {"isolation": [r.as_dict() for r in rows]}
-    if args.isolation_train_steps:
-        trainings = []
-        for algo in ("sac", "dqn"):
-            tr = bench_training(algo=algo, steps=args.isolation_train_steps, rounds=args.rounds)
-            console.print(
-                f"{algo} on {tr.task}, {tr.steps} steps: {tr.inprocess_s:.1f} s in this "
-                f"process, {tr.process_s:.1f} s with a worker (× {tr.ratio:.2f})"
-            )
-            trainings.append(tr.as_dict())
-        results["training"] = trainings
-    if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=2))
-        console.print(f"wrote {args.json}")
+    rows = multiagent.bench_multiagent(s["tasks"], tuple(s["agents"]), agent_steps=s["steps"],
+                                       rounds=s["rounds"], policy=s["policy"])  # fmt: skip
+    console.print(table(multiagent.title(s["policy"]), multiagent.columns(rows), rows))
+    report.add("multiagent", rows)
     return 0
 
 
-def _cmd_vec_bench(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.bench.vec import DEFAULT_TASKS, bench_vec
+@_benchmark(
+    "render", "the renderer alone: an observation, an RGB frame, the static layers",
+    (_maps(["highway_eight"]),
+     _o("--vehicles", type=int, default=10, help="other vehicles in view per frame")),
+    _as_is,
+)  # fmt: skip
+def _render(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import render
 
-    tasks = args.vec_tasks or DEFAULT_TASKS
-    rows = bench_vec(tasks, env_steps=args.steps, rounds=args.rounds)
-    t = Table(
-        title=f"vectorised envs against one env in this process (random actions, resets "
-        f"included, median of {args.rounds} interleaved rounds)"
-    )
-    for col in ("task", "configuration", "env-steps/s", "×"):
-        t.add_column(col, justify="right")
-    for r in rows:
-        t.add_row(r.task, r.configuration, f"{r.steps_per_s:,.0f}", f"{r.ratio:.2f}")
-    console.print(t)
-    if args.json:
-        Path(args.json).write_text(json.dumps({"vec": [r.as_dict() for r in rows]}, indent=2))
-        console.print(f"wrote {args.json}")
+    costs = [render.measure_render_cost(m, vehicles=s["vehicles"]) for m in s["maps"]]
+    title = f"renderer alone ({', '.join(s['maps'])}, {s['vehicles']} vehicles)"
+    console.print(table(title, render.COLUMNS, costs))
+    report.add("render", costs)
     return 0
 
 
-def _cmd_multiagent_bench(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.bench.multiagent import run_cli
+@_benchmark(
+    "training", "training throughput of the algorithms (steps/s of learn())",
+    (_o("--env", default="CartPole-v1", help="a registered Gymnasium id"),
+     _steps(3000, "environment steps of learn() per algorithm"),
+     _o("--algos", nargs="+", default=None, metavar="ALGO", help="(default: all)"),
+     _o("--threads", type=int, default=None, help="torch intra-op threads"),
+     _o("--seed", type=int, default=0)),
+    _training_check,
+)  # fmt: skip
+def _training(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import training
 
-    return run_cli(args, console)
+    rows = training.bench_algorithms(
+        s["env"], s["steps"], s["algos"], threads=s["threads"], seed=s["seed"],
+        progress=lambda r: console.print(f"{r.algo}: {r.steps_per_s:,.1f} steps/s"),
+    )  # fmt: skip
+    title = f"training throughput on {s['env']} ({s['steps']:,} steps each, learning included)"
+    console.print(table(title, training.RATE_COLUMNS, rows))
+    report.add("training", rows)
+    return 0
+
+
+def _default_check(s: Settings) -> Settings:
+    check_tasks(s["tasks"])  # bad input is refused before anything is measured
+    return _sim_check(s, "bench --density")
+
+
+def _default(s: Settings, report: Report) -> int:
+    """``bench`` alone: the envs (when there are tasks), the simulation layer, the renderer."""
+    if s["tasks"]:
+        _envs({k: s[k] for k in ("tasks", "steps", "rounds", "peers")}, report)
+    _sim({k: s[k] for k in ("maps", "resets", "steps", "density", "reset_options")}, report)
+    if s["render"]:
+        _render({"maps": ["highway_eight"], "vehicles": 10}, report)
+    return 0
+
+
+DEFAULT = Benchmark(
+    "bench alone: envs (with the peer comparison), sim and render",
+    (_maps(BUNDLED_MAPS), _tasks(ENVS, "registered tasks to time (none: skip)"),
+     _o("--resets", type=int, default=30), _steps(3000, "timed steps per task and per map"),
+     ROUNDS, DENSITY, RESET_OPTIONS, NO_PEERS,
+     _o("--no-render", dest="render", action="store_false", help="skip the renderer timing")),
+    _default_check, _default,
+)  # fmt: skip
+
+ALIASES: dict[str, dict[str, str]] = {
+    "multiagent": {"multiagent_tasks": "tasks", "agents": "agents", "multiagent_policy": "policy",
+                   "steps": "steps", "rounds": "rounds"},
+    "soak": {"soak_task": "task", "soak_steps": "steps", "soak_isolation": "isolation"},
+    "vec": {"vec_tasks": "tasks", "steps": "steps", "rounds": "rounds"},
+    "isolation": {"tasks": "tasks", "steps": "steps", "rounds": "rounds",
+                  "isolation_train_steps": "train_steps"},
+}  # fmt: skip
+"""The old flags: ``bench --<name>`` is ``bench <name>``, each old option (by its dest, left)
+standing for one of the subcommand's (right); of several, the first in this order wins."""
+OLD_OPTIONS = (
+    _o("--soak-task", default=SOAK_TASK),
+    _o("--soak-steps", type=int, default=1_000_000),
+    _o("--soak-isolation", choices=ISOLATION, default="auto"),
+    _o("--vec-tasks", nargs="*", metavar="TASK"),
+    _o("--isolation-train-steps", type=int, default=0),
+    _o("--agents", nargs="*", type=int, default=AGENTS),
+    _o("--multiagent-policy", choices=POLICIES, default="random"),
+    _o("--multiagent-tasks", nargs="*", default=list(MULTIAGENT_ENVS), metavar="TASK"),
+)
+"""The old options of those flags (``--steps``, ``--rounds``, ``--tasks`` are bench's own)."""
+
+
+@dataclass(frozen=True)
+class Call:
+    """What a ``bench`` command line runs: the benchmark ("default": ``bench`` alone), its
+    function, its checked settings and the JSON file to write (or None)."""
+
+    benchmark: str
+    run: Run
+    settings: Settings
+    json: str | None
+
+
+def dests(options: Sequence[Option]) -> list[str]:
+    """The names the options' values have in the parsed arguments."""
+    parser = argparse.ArgumentParser(add_help=False)
+    return [parser.add_argument(*flags, **kw).dest for flags, kw in options]
+
+
+def resolve(args: argparse.Namespace) -> Call:
+    """The :class:`Call` of parsed ``bench`` arguments: the subcommand's, the old flag's
+    (through :data:`ALIASES`) or ``bench`` alone's; bad values raise a ConfigError."""
+    old = [name for name in ALIASES if name in (args.instead or ())]
+    if args.benchmark is not None and old:
+        raise ConfigError(f"bench {args.benchmark}: --{old[0]} names a benchmark too; give one")
+    if args.json is not None and not Path(args.json).parent.is_dir():
+        raise ConfigError(f"bench --json: no folder {Path(args.json).parent}")
+    if args.benchmark is not None:
+        name, b = args.benchmark, BENCHMARKS[args.benchmark]
+        settings = {d: getattr(args, d) for d in dests(b.options)}
+    elif old:
+        name, b = old[0], BENCHMARKS[old[0]]
+        settings = {new: getattr(args, dest) for dest, new in ALIASES[name].items()}
+    else:
+        name, b = "default", DEFAULT
+        settings = {d: getattr(args, d) for d in dests(b.options)}
+    return Call(name, b.run, b.check(settings), args.json)
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    if args.multiagent:
-        return _cmd_multiagent_bench(args)
-    if args.soak:
-        return _cmd_soak(args)
-    if args.vec:
-        return _cmd_vec_bench(args)
-    if args.isolation:
-        return _cmd_isolation(args)
-    from sumo_rl_drive.bench.sim import bench_against_peer, bench_reset_options, bench_sim
-    from sumo_rl_drive.sim import TrafficConfig
+    call = resolve(args)
+    report = Report(call.benchmark, call.settings)  # the machine's state before the run
+    code = call.run(call.settings, report)
+    if call.json:
+        report.write(call.json)
+        console.print(f"wrote {call.json}")
+    return code
 
-    results: dict[str, object] = {}
-    check_tasks(args.tasks)  # bad input is refused before anything is measured
-    traffic = validated(TrafficConfig, "bench --density", density=args.density)
-    if args.tasks:
-        comparison = bench_against_peer(
-            list(args.tasks), steps=args.steps, rounds=args.rounds, peer=args.peers
-        )
-        env_rows = comparison.envs
-        et = Table(
-            title=f"environments, random actions (one process; median of {args.rounds} rounds; "
-            "floor: moveToXY + simulationStep with as many vehicles in SUMO, same run)"
-        )
-        for col in (
-            "task", "steps/s", "with resets", "with resets (CPU)", "step [µs]", "step CPU [µs]",
-            "reset [ms]", "vehicles", "floor [µs]", "floor CPU [µs]", "target [µs]", "× floor",
-        ):  # fmt: skip
-            et.add_column(col, justify="right")
-        for row in env_rows:
-            d = row.as_dict()
-            et.add_row(
-                row.task, f"{row.steps_per_s:,.0f}", f"{row.steps_per_s_with_resets:,.0f}",
-                f"{row.cpu_steps_per_s_with_resets:,.0f}", f"{row.step_us:.0f}",
-                f"{row.cpu_step_us:.0f}", f"{row.reset_ms:.2f}", f"{row.vehicles:.1f}",
-                f"{row.floor_step_us:.0f}", f"{row.floor_cpu_us:.0f}",
-                f"{row.target_step_us:.0f}", f"{d['vs_floor']:.1f}",
-            )  # fmt: skip
-        console.print(et)
-        results["envs"] = [
-            {**r.as_dict(), "rounds_steps_per_s": comparison.env_rounds[r.task]} for r in env_rows
-        ]
-        peer = comparison.peer
-        if args.peers and peer is None:
-            console.print("highway-env not installed (pip extra 'peers'): no peer comparison")
-        elif peer is not None:
-            pt = Table(
-                title="simulated seconds per wall-clock second (rounds interleaved with the peer)"
-            )
-            for col in (
-                "env", "steps/s", "s per step", "sim s / s", "ours ÷ peer", "per round",
-            ):  # fmt: skip
-                pt.add_column(col, justify="right")
-            rounds = " ".join(f"{v:.1f}" for v in comparison.peer_rounds)
-            pt.add_row(
-                peer.name, f"{peer.steps_per_s:.1f}", f"{peer.step_seconds:g}",
-                f"{peer.sim_seconds_per_s:.1f}", "1.0", rounds,
-            )  # fmt: skip
-            for row in env_rows:
-                ours = row.steps_per_s * 0.1
-                ratios = comparison.ratios(row.task)
-                pt.add_row(
-                    row.task, f"{row.steps_per_s:,.0f}", "0.1", f"{ours:.0f}",
-                    f"{comparison.median_ratio(row.task):.1f}",
-                    " ".join(f"{r:.1f}" for r in ratios),
-                )  # fmt: skip
-            console.print(pt)
-            results["peers"] = {
-                "name": peer.name,
-                "steps_per_s": peer.steps_per_s,
-                "sim_seconds_per_s": peer.sim_seconds_per_s,
-                "rounds_steps_per_s": comparison.peer_rounds,
-                "ratio_median": {r.task: comparison.median_ratio(r.task) for r in env_rows},
-                "ratio_rounds": {r.task: comparison.ratios(r.task) for r in env_rows},
-            }
 
-    if args.reset_options:
-        opts = bench_reset_options(tuple(args.maps))
-        t = Table(title="reset mechanisms (median, after 40 vehicles drove 50 steps)")
-        for col in ("network", "option", "median [ms]", "t = 0", "re-seeds SUMO"):
-            t.add_column(col)
-        for o in opts:
-            t.add_row(
-                o.network, o.option, f"{o.median_ms:.2f}", str(o.time_zero), str(o.reseeds_sumo)
-            )
-        console.print(t)
+class _Parser(argparse.ArgumentParser):
+    """``bench``'s parsers: a parse error (a misspelt benchmark, a bad value) is one line, as the
+    command's other errors are, instead of the usage and then the message."""
 
-    rows = bench_sim(
-        tuple(args.maps),
-        resets=args.resets,
-        steps=args.steps,
-        traffic=traffic,
-    )
-    table = Table(title="simulation layer (one process)")
-    for col in (
-        "network",
-        "reset [ms]",
-        "reset+traffic [ms]",
-        "vehicles",
-        "empty step [µs]",
-        "traffic step [µs]",
-        "steps/s",
-        "× empty",
-    ):
-        table.add_column(col, justify="right")
-    for r in rows:
-        d = r.as_dict()
-        table.add_row(
-            r.network,
-            f"{r.reset_ms:.2f}",
-            f"{r.reset_traffic_ms:.2f}",
-            str(r.vehicles),
-            f"{r.empty_step_us:.1f}",
-            f"{r.traffic_step_us:.1f}",
-            f"{r.traffic_steps_per_s:,.0f}",
-            f"{d['traffic_vs_empty']:.1f}",
-        )
-    console.print(table)
-    if args.render:
-        from sumo_rl_drive.bench.render import measure_render_cost
+    def error(self, message: str) -> NoReturn:
+        from rich.markup import escape
 
-        cost = measure_render_cost()
-        rt = Table(title="renderer alone (highway_eight, 10 vehicles)")
-        for col in ("observation 84x84 [µs]", "RGB frame 480x480 [ms]", "warpAffine alone [µs]"):
-            rt.add_column(col, justify="right")
-        rt.add_row(
-            f"{cost.observation_us:.0f}", f"{cost.frame_us / 1000:.2f}", f"{cost.warp_only_us:.0f}"
-        )
-        console.print(rt)
-        results["render"] = cost.as_dict()
-    results["sim"] = [r.as_dict() for r in rows]
-    if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=2))
-        console.print(f"wrote {args.json}")
-    return 0
+        prog = escape(self.prog)
+        console.print(f"[red]error:[/red] {prog}: {escape(message)} (see {prog} --help)",
+                      soft_wrap=True)  # fmt: skip
+        self.exit(2)
+
+
+def _add(parser: Any, options: Sequence[Option]) -> None:
+    for flags, kw in options:
+        parser.add_argument(*flags, **kw)
 
 
 def add_parser(sub: Any) -> None:
-    from sumo_rl_drive.envs import ENVS
-    from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
-    from sumo_rl_drive.sim import BUNDLED_MAPS
-
-    maps = list(BUNDLED_MAPS)
-    bench = sub.add_parser("bench", help="measure reset time and step cost")
-    bench.add_argument("--maps", nargs="*", default=maps)
-    bench.add_argument(
-        "--tasks",
-        nargs="*",
-        default=list(ENVS),
-        help="registered tasks to time (none: skip)",
+    bench = sub.add_parser(
+        "bench", help="the benchmarks: " + ", ".join(BENCHMARKS),
+        description="Benchmarks, each against a baseline measured in the same run. `bench "
+        "BENCHMARK --help` lists a benchmark's options; `bench` alone times the envs (with the "
+        "peer comparison), the simulation layer and the renderer, with the options below.",
+    )  # fmt: skip
+    bench.__class__ = _Parser  # add_parser cannot choose the class; only error() differs
+    _add(bench, (*DEFAULT.options, JSON))
+    old = bench.add_argument_group(
+        "old flags", "aliases of the subcommands: `bench --vec --vec-tasks T` is `bench vec "
+        "--tasks T`, `bench --soak --soak-steps N` is `bench soak --steps N`, and so on",
+    )  # fmt: skip
+    for name in ALIASES:
+        old.add_argument(f"--{name}", dest="instead", action="append_const", const=name,
+                         help=f"bench {name}")  # fmt: skip
+    _add(old, OLD_OPTIONS)
+    bench.set_defaults(func=_cmd_bench, instead=None)
+    benchmarks = bench.add_subparsers(
+        dest="benchmark", metavar="BENCHMARK", title="benchmarks", parser_class=_Parser
     )
-    bench.add_argument("--resets", type=int, default=30)
-    bench.add_argument("--steps", type=int, default=3000)
-    bench.add_argument(
-        "--rounds",
-        type=int,
-        default=3,
-        help="times every env (and the peer) is measured, interleaved; the median is shown",
-    )
-    bench.add_argument("--density", type=float, default=2.0, help="traffic [veh/km/lane]")
-    bench.add_argument("--json", help="also write the results to this JSON file")
-    bench.add_argument(
-        "--soak",
-        action="store_true",
-        help="instead: a long run of one task with resets, reporting memory growth",
-    )
-    bench.add_argument("--soak-task", default="AdaptiveCombinedControlPixels-v0")
-    bench.add_argument("--soak-steps", type=int, default=1_000_000)
-    bench.add_argument(
-        "--soak-isolation",
-        choices=("auto", "process", "inprocess"),
-        default="auto",
-        help="where the soak run's SUMO runs (the env's sim_isolation)",
-    )
-    bench.add_argument(
-        "--vec",
-        action="store_true",
-        help="instead: vectorised envs (SubprocVecEnv, make_vec_env) against one env in this "
-        "process, --steps env-steps each",
-    )
-    bench.add_argument(
-        "--vec-tasks", nargs="*", help="with --vec (default: LaneKeeping-v0 and its pixel variant)"
-    )
-    bench.add_argument(
-        "--isolation",
-        action="store_true",
-        help="instead: time the tasks with SUMO in this process and in a worker process",
-    )
-    bench.add_argument(
-        "--isolation-train-steps",
-        type=int,
-        default=0,
-        help="with --isolation: also time this many steps of SAC and DQN training both ways",
-    )
-    bench.add_argument(
-        "--multiagent",
-        action="store_true",
-        help="instead: agent-steps/s of the multi-agent tasks for --agents cars beside their "
-        "single-agent tasks (--steps agent-steps each)",
-    )
-    bench.add_argument("--agents", nargs="*", type=int, default=[1, 2, 4, 8, 16])
-    bench.add_argument(
-        "--multiagent-policy",
-        choices=("random", "baseline"),
-        default="random",
-        help="with --multiagent: random actions, or every car driven by its baseline "
-        "controller (not timed; the cars stay on the road)",
-    )
-    bench.add_argument(
-        "--multiagent-tasks",
-        nargs="*",
-        default=list(MULTIAGENT_ENVS),
-    )
-    bench.add_argument(
-        "--reset-options", action="store_true", help="also compare the reset mechanisms"
-    )
-    bench.add_argument(
-        "--no-render", dest="render", action="store_false", help="skip the renderer timing"
-    )
-    bench.add_argument(
-        "--no-peers", dest="peers", action="store_false", help="skip the highway-env comparison"
-    )
-    bench.set_defaults(func=_cmd_bench)
+    for name, b in BENCHMARKS.items():
+        p = benchmarks.add_parser(name, help=b.help, description=b.help[:1].upper() + b.help[1:])
+        _add(p, (*b.options, JSON))

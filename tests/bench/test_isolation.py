@@ -1,10 +1,12 @@
-"""The isolation benchmark (sumo-rl-drive bench --isolation) runs and reports sane figures."""
+"""The isolation benchmark (sumo-rl-drive bench isolation) runs and reports sane figures."""
 
 from __future__ import annotations
 
 import pytest
+from rich.console import Console
 
-from sumo_rl_drive.bench.isolation import bench_isolation, bench_training
+from sumo_rl_drive.bench.common import table
+from sumo_rl_drive.bench.isolation import COLUMNS, bench_isolation
 
 
 def test_bench_isolation_times_both_ways() -> None:
@@ -19,10 +21,6 @@ def test_bench_isolation_times_both_ways() -> None:
     assert row.as_dict()["loop_ratio"] == pytest.approx(row.loop_ratio)
     with pytest.raises(ValueError, match="rounds"):
         bench_isolation(["CruiseControl-v0"], rounds=0)
-
-
-def test_bench_training_times_both_ways() -> None:
-    row = bench_training("CruiseControl-v0", algo="dqn", steps=120, rounds=1)
-    assert row.inprocess_s > 0 and row.process_s > 0 and row.ratio > 0
-    with pytest.raises(ValueError, match="algo"):
-        bench_training(algo="ppo")
+    console = Console(record=True, width=200)
+    console.print(table("isolation", COLUMNS, [row]))
+    assert "CruiseControl-v0" in console.export_text()

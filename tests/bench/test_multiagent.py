@@ -1,4 +1,5 @@
-"""bench --multiagent: the rows it measures and the CLI around it (no timing asserted)."""
+"""bench multiagent (--multiagent): the rows it measures and the CLI around it (no timing
+asserted)."""
 
 from __future__ import annotations
 
@@ -43,16 +44,16 @@ def test_cli_writes_json_and_refuses_unknown_tasks(tmp_path: Path) -> None:
     ]
     assert {r["policy"] for r in rows} == {"random"}
     assert "agent-steps/s" in done.stdout and all(r["agent_step_cpu_us"] > 0 for r in rows)
-    driven = subprocess.run(
-        [*cli, "--agents", "3", "--steps", "90", "--rounds", "1", "--json", str(out),
-         "--multiagent-tasks", "MultiAgentAdaptiveCombinedControl-v0",
-         "--multiagent-policy", "baseline"],
+    driven = subprocess.run(  # the subcommand, as the old flags above
+        [*cli[:-1], "multiagent", "--agents", "3", "--steps", "90", "--rounds", "1", "--json",
+         str(out), "--tasks", "MultiAgentAdaptiveCombinedControl-v0", "--policy", "baseline"],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert driven.returncode == 0, driven.stderr
     rows = json.loads(out.read_text())["multiagent"]
     assert {r["policy"] for r in rows} == {"baseline"} and "baseline controllers" in driven.stdout
     assert rows[-1]["mean_live"] == 3.0  # the controllers keep all three cars on the road
+    assert json.loads(out.read_text())["settings"]["policy"] == "baseline"
     bad = subprocess.run(
         [*cli, "--multiagent-tasks", "Nope-v0"], capture_output=True, text=True, timeout=120
     )

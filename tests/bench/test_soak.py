@@ -42,5 +42,20 @@ def test_bench_soak_command(tmp_path: Path) -> None:
          "--json", str(out)]
     )  # fmt: skip
     assert code == 0
-    doc = json.loads(out.read_text())
+    (doc,) = json.loads(out.read_text())["soak"]
     assert doc["steps"] == 600 and doc["error"] is None and doc["episodes"] >= 2
+    assert doc["growth_mb"] == doc["end_rss_mb"] - doc["warm_rss_mb"]
+
+
+def test_bench_soak_subcommand(tmp_path: Path) -> None:
+    out = tmp_path / "soak.json"
+    code = main(
+        ["bench", "soak", "--task", "CruiseControl-v0", "--steps", "300", "--isolation",
+         "inprocess", "--json", str(out)]
+    )  # fmt: skip
+    assert code == 0
+    doc = json.loads(out.read_text())
+    assert doc["benchmark"] == "soak" and doc["sections"] == ["soak"]
+    assert doc["settings"] == {"task": "CruiseControl-v0", "steps": 300, "isolation": "inprocess"}
+    (row,) = doc["soak"]
+    assert row["steps"] == 300 and row["error"] is None and row["samples"][-1]["step"] == 300

@@ -1,4 +1,4 @@
-"""``sumo-rl-drive bench --vec``: every configuration timed, ratios against the in-process env."""
+"""``sumo-rl-drive bench vec`` (``--vec``): every configuration timed, ratios against one env."""
 
 from __future__ import annotations
 
@@ -22,6 +22,9 @@ def test_bench_vec_command_writes_json(tmp_path: Path) -> None:
     out = tmp_path / "vec.json"
     args = ["bench", "--vec", "--vec-tasks", "CruiseControl-v0", "--steps", "40", "--rounds", "1"]
     assert main([*args, "--json", str(out)]) == 0
-    rows = json.loads(out.read_text())["vec"]
+    doc = json.loads(out.read_text())
+    rows = doc["vec"]
     assert [r["task"] for r in rows] == ["CruiseControl-v0"] * 5
     assert rows[0]["configuration"] == BASELINE
+    assert doc["benchmark"] == "vec" and doc["sections"] == ["vec"]
+    assert doc["settings"] == {"tasks": ["CruiseControl-v0"], "steps": 40, "rounds": 1}
