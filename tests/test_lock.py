@@ -8,6 +8,7 @@ does not name, one it lacks) fails here, so CI cannot pass on a venv the lock wo
 from __future__ import annotations
 
 import importlib.metadata
+import sysconfig
 import tomllib
 from pathlib import Path
 
@@ -21,10 +22,13 @@ from tests.helpers.lock import PROJECT, REPO, locked_versions
 
 
 def installed_versions() -> dict[str, str]:
-    """What this interpreter's environment holds, by canonical name, the project aside."""
+    """What the venv's site-packages hold, by canonical name, the project aside. Only the
+    site-packages folders are read, not all of ``sys.path``: Ray puts its vendored copies
+    (``ray/thirdparty_files``, colorama among them) on ``sys.path`` once it is imported."""
+    site = sorted({sysconfig.get_path("purelib"), sysconfig.get_path("platlib")})
     found = {
         canonicalize_name(dist.metadata["Name"]): dist.version
-        for dist in importlib.metadata.distributions()
+        for dist in importlib.metadata.distributions(path=site)
     }
     found.pop(PROJECT, None)
     return found

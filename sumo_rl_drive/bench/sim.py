@@ -15,10 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_rl_drive.bench.common import Column, Row, median_row
-from sumo_rl_drive.bench.envs import EnvBenchRow as EnvBenchRow
-from sumo_rl_drive.bench.envs import PeerComparison as PeerComparison
-from sumo_rl_drive.bench.peers import PeerBenchRow as PeerBenchRow
+from sumo_rl_drive.bench.common import Column, Row
 from sumo_rl_drive.sim import BUNDLED_MAPS, SumoSession, SumoSessionError, TrafficConfig
 
 __all__ = [
@@ -29,11 +26,6 @@ __all__ = [
     "bench_reset_options",
     "bench_sim",
 ]
-
-# EnvBenchRow, PeerComparison (bench.envs), PeerBenchRow (bench.peers) and _median_row
-# (bench.common.median_row) stay importable from here, where they were, for
-# tests/cli/test_cli.py.
-_median_row = median_row
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from rich.console import Console
 
-from sumo_rl_drive.bench.common import table
+from sumo_rl_drive.bench.common import median_row, table
 from sumo_rl_drive.bench.envs import (
     ENV_COLUMNS,
     SIM_SECONDS_COLUMNS,
@@ -51,3 +51,16 @@ def test_the_tables_show_every_column() -> None:
     assert "5,000" in text and "× floor" in text and "2.0" in text
     assert "50.0 100.0" in text  # the peer's rounds [steps/s]
     assert "10.0 10.0" in text  # ours over the peer, round by round
+
+
+def test_peer_ratios_are_per_round_and_the_median_row_is_a_real_round() -> None:
+    rows = [EnvBenchRow("T", 10, us, 1, 1.0, 5.0) for us in (200.0, 100.0, 400.0)]
+    assert median_row(rows, key=lambda r: r.step_us).step_us == 200.0
+    peer = PeerBenchRow("peer", 50.0, 1.0)
+    comparison = PeerComparison(
+        envs=[rows[0]], peer=peer, env_rounds={"T": [5000.0, 10000.0, 2500.0]},
+        peer_rounds=[50.0, 100.0, 25.0],
+    )  # fmt: skip
+    # 0.1 s steps: 500 / 50, 1000 / 100, 250 / 25 simulated seconds per second
+    assert comparison.ratios("T") == [10.0, 10.0, 10.0]
+    assert comparison.median_ratio("T") == 10.0

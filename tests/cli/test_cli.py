@@ -56,21 +56,6 @@ def test_unknown_map_is_a_clear_error(capsys: object) -> None:
     assert "network file not found: no_such_map" in capsys.readouterr().out  # type: ignore[attr-defined]
 
 
-def test_peer_ratios_are_per_round_and_the_median_row_is_a_real_round() -> None:
-    from sumo_rl_drive.bench.sim import EnvBenchRow, PeerBenchRow, PeerComparison, _median_row
-
-    rows = [EnvBenchRow("T", 10, us, 1, 1.0, 5.0) for us in (200.0, 100.0, 400.0)]
-    assert _median_row(rows, key=lambda r: r.step_us).step_us == 200.0
-    peer = PeerBenchRow("peer", 50.0, 1.0)
-    comparison = PeerComparison(
-        envs=[rows[0]], peer=peer, env_rounds={"T": [5000.0, 10000.0, 2500.0]},
-        peer_rounds=[50.0, 100.0, 25.0],
-    )  # fmt: skip
-    # 0.1 s steps: 500 / 50, 1000 / 100, 250 / 25 simulated seconds per second
-    assert comparison.ratios("T") == [10.0, 10.0, 10.0]
-    assert comparison.median_ratio("T") == 10.0
-
-
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
