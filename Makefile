@@ -31,8 +31,17 @@ lock: setup
 	CUSTOM_COMPILE_COMMAND="make lock" $(VENV)/bin/pip-compile --quiet $(PIP_COMPILE_FLAGS) \
 		$(LOCK_ARGS) -o $(LOCK) pyproject.toml
 
+# The tests in two parts: most of them in TEST_WORKERS processes (pytest-xdist; one per core, at
+# most 4), then the `serial` ones alone (timing that needs its core); the exit code is the first
+# part's failure, else the second's; a part with no tests (exit 5) fails only when both have none.
+TEST_WORKERS ?= auto --maxprocesses 4
 test: setup
-	$(PY) -m pytest -m "not slow" $(PYTEST_ARGS)
+	$(PY) -m pytest -m "not slow and not serial" -n $(TEST_WORKERS) $(PYTEST_ARGS); \
+	first=$$?; \
+	$(PY) -m pytest -m "serial and not slow" $(PYTEST_ARGS); \
+	second=$$?; \
+	if [ $$first -eq 5 ] && [ $$second -eq 5 ]; then exit 5; fi; \
+	for rc in $$first $$second; do [ $$rc -ne 0 ] && [ $$rc -ne 5 ] && exit $$rc; done; exit 0
 
 # The main job: SAC on LaneKeeping-v0 (sumo-rl-drive train's defaults), seed SEED (0); a second
 # `make train` reports the finished run, and one that was stopped continues from its last checkpoint.

@@ -8,7 +8,13 @@ import threading
 import time
 from multiprocessing.connection import Connection
 
+import pytest
+
 from sumo_rl_drive.common.waiting import MISSES, PROBE, Waiter, usable_cores
+
+# whether a spin catches a message depends on this process getting its core: not beside
+# another test process (make test runs these after the parallel part, alone)
+pytestmark = pytest.mark.serial
 
 
 def _pair() -> tuple[Connection, Connection]:
