@@ -8,7 +8,7 @@ Usage::
 Values: thesis table 4.1 where it gives one, the project's choices where a value is needed that
 neither the thesis nor the library defaults give sensibly (replay size of the pixel tasks), and
 the library defaults (SB3, sb3-contrib, ours) for every key a file leaves out. Each value written
-carries a comment naming its source. ``tests/test_hyperparams.py`` checks that this script
+carries a comment naming its source. ``tests/experiments/test_hyperparams.py`` checks that this script
 reproduces the committed files; see ``docs/algorithms/hyperparameters.md``.
 """
 
@@ -22,7 +22,8 @@ from typing import Any
 
 import yaml
 
-from sumo_rl_drive.envs import ENVS
+from sumo_rl_drive.envs import ENVS, NAMESPACE
+from sumo_rl_drive.experiments.run import DEFAULT_STEPS
 
 HERE = Path(__file__).resolve().parent
 T41 = "table 4.1"
@@ -244,8 +245,8 @@ def render_all() -> dict[Path, str]:
     }
 
 
-ZOO_NAMESPACE = "sumo_rl_drive"  # the gymnasium namespace of the tasks (sumo_rl_drive.envs)
-ZOO_STEPS = 50_000
+ZOO_NAMESPACE = NAMESPACE  # the gymnasium namespace of the tasks
+ZOO_STEPS = DEFAULT_STEPS
 """``n_timesteps`` of the rl-zoo3 files: the budget of ``sumo-rl-drive train`` (its ``--steps``)."""
 _ZOO_PIXEL_KWARGS = "__import__('sumo_rl_drive.algos').algos"
 

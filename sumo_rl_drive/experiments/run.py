@@ -65,8 +65,10 @@ DEFAULT_TASK = "LaneKeeping-v0"
 """Task of the main job (``make train``)."""
 DEFAULT_ALGO = "sac"
 """Algorithm of the main job."""
-DEFAULT_STEPS = 50_000
-"""Environment steps of a run when none are given (the main job's budget)."""
+DEFAULT_STEPS = 100_000
+"""Environment steps of a run when none are given (the main job's budget: at 50,000 seed 0
+ended at 0.798 reward per step on an AMD EPYC, below the job's 0.80; docs/algorithms/
+hyperparameters.md)."""
 DEFAULT_EVAL_EVERY = 10_000
 """Environment steps between checkpoints when none are given."""
 DEFAULT_EVAL_EPISODES = 5

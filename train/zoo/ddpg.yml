@@ -4,7 +4,7 @@
 # Read by default by: sumo-rl-drive zoo train --algo ddpg --env <task>
 # (docs/experiments/zoo.md).
 sumo_rl_drive/CruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -14,7 +14,7 @@ sumo_rl_drive/CruiseControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -24,7 +24,7 @@ sumo_rl_drive/AdaptiveCruiseControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/LaneKeeping-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -34,7 +34,7 @@ sumo_rl_drive/LaneKeeping-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/LaneKeepingPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -44,7 +44,7 @@ sumo_rl_drive/LaneKeepingPixels-v0:
   noise_std: 0.1  # table 4.1, LK-PIX
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/CombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -54,7 +54,7 @@ sumo_rl_drive/CombinedControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/CombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -64,7 +64,7 @@ sumo_rl_drive/CombinedControlPixels-v0:
   noise_std: 0.15  # table 4.1, CB-PIX
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveCombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -74,7 +74,7 @@ sumo_rl_drive/AdaptiveCombinedControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -84,7 +84,7 @@ sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
   noise_std: 0.15  # table 4.1, CBA-PIX
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/ObstacleAvoidance-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -94,7 +94,7 @@ sumo_rl_drive/ObstacleAvoidance-v0:
   noise_std: 0.15  # table 4.1, OA
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/Navigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -104,7 +104,7 @@ sumo_rl_drive/Navigation-v0:
   noise_std: 0.15  # table 4.1, NAV
   policy_kwargs: dict(net_arch=[512, 512], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 512 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveNavigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic

@@ -4,77 +4,77 @@
 # Read by default by: sumo-rl-drive zoo train --algo dqn --env <task>
 # (docs/experiments/zoo.md).
 sumo_rl_drive/CruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/LaneKeeping-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/LaneKeepingPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
   buffer_size: 100000  # project: obs + next obs of 1x84x84 uint8 = 1.3 GiB
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/CombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/CombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
   buffer_size: 100000  # project: obs + next obs of 1x84x84 uint8 = 1.3 GiB
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveCombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
   buffer_size: 100000  # project: obs + next obs of 3x84x84 uint8 = 3.9 GiB
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/ObstacleAvoidance-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
   buffer_size: 100000  # project: obs + next obs of 1x84x84 uint8 = 1.3 GiB
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/Navigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
   buffer_size: 100000  # project: obs + next obs of 1x84x84 uint8 = 1.3 GiB
   policy_kwargs: dict(net_arch=[512, 512], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 512 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveNavigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations

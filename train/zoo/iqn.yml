@@ -4,7 +4,7 @@
 # Read by default by: sumo-rl-drive zoo train --algo iqn --env <task>
 # (docs/experiments/zoo.md).
 sumo_rl_drive/CruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
@@ -15,7 +15,7 @@ sumo_rl_drive/CruiseControl-v0:
     state_net_arch: [256]  # table 4.1: the first of the 2 layers of 256 as the state embedding ψ (project: IQN paper §3, not the raw vector)
     net_arch: [256]  # table 4.1: the second layer, the head f after ψ ⊙ φ(τ)
 sumo_rl_drive/AdaptiveCruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
@@ -26,7 +26,7 @@ sumo_rl_drive/AdaptiveCruiseControl-v0:
     state_net_arch: [256]  # table 4.1: the first of the 2 layers of 256 as the state embedding ψ (project: IQN paper §3, not the raw vector)
     net_arch: [256]  # table 4.1: the second layer, the head f after ψ ⊙ φ(τ)
 sumo_rl_drive/LaneKeeping-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
@@ -37,7 +37,7 @@ sumo_rl_drive/LaneKeeping-v0:
     state_net_arch: [256]  # table 4.1: the first of the 2 layers of 256 as the state embedding ψ (project: IQN paper §3, not the raw vector)
     net_arch: [256]  # table 4.1: the second layer, the head f after ψ ⊙ φ(τ)
 sumo_rl_drive/LaneKeepingPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
@@ -47,7 +47,7 @@ sumo_rl_drive/LaneKeepingPixels-v0:
   n_action_quantiles: 32  # table 4.1: m~
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/CombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
@@ -58,7 +58,7 @@ sumo_rl_drive/CombinedControl-v0:
     state_net_arch: [256]  # table 4.1: the first of the 2 layers of 256 as the state embedding ψ (project: IQN paper §3, not the raw vector)
     net_arch: [256]  # table 4.1: the second layer, the head f after ψ ⊙ φ(τ)
 sumo_rl_drive/CombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
@@ -68,7 +68,7 @@ sumo_rl_drive/CombinedControlPixels-v0:
   n_action_quantiles: 32  # table 4.1: m~
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveCombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MlpPolicy
@@ -79,7 +79,7 @@ sumo_rl_drive/AdaptiveCombinedControl-v0:
     state_net_arch: [256]  # table 4.1: the first of the 2 layers of 256 as the state embedding ψ (project: IQN paper §3, not the raw vector)
     net_arch: [256]  # table 4.1: the second layer, the head f after ψ ⊙ φ(τ)
 sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
@@ -89,7 +89,7 @@ sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
   n_action_quantiles: 32  # table 4.1: m~
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/ObstacleAvoidance-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
@@ -99,7 +99,7 @@ sumo_rl_drive/ObstacleAvoidance-v0:
   n_action_quantiles: 32  # table 4.1: m~
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/Navigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations
@@ -109,7 +109,7 @@ sumo_rl_drive/Navigation-v0:
   n_action_quantiles: 32  # table 4.1: m~
   policy_kwargs: dict(net_arch=[512, 512], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 512 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveNavigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: discrete  # the task's action space (relative control)
   policy: MultiInputPolicy  # Dict(image, vector) observations

@@ -4,7 +4,7 @@
 # Read by default by: sumo-rl-drive zoo train --algo sac --env <task>
 # (docs/experiments/zoo.md).
 sumo_rl_drive/CruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -15,7 +15,7 @@ sumo_rl_drive/CruiseControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -26,7 +26,7 @@ sumo_rl_drive/AdaptiveCruiseControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/LaneKeeping-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -42,7 +42,7 @@ sumo_rl_drive/LaneKeeping-v0:
   policy_kwargs:
     net_arch: [64, 64]  # project (make train in 15 min on 2 cores): ~170 steps/s here, table 4.1's 2 x 256 70-90
 sumo_rl_drive/LaneKeepingPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorSACPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -53,7 +53,7 @@ sumo_rl_drive/LaneKeepingPixels-v0:
   target_entropy: auto  # table 4.1: -dim A (SB3 'auto')
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/CombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -64,7 +64,7 @@ sumo_rl_drive/CombinedControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/CombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorSACPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -75,7 +75,7 @@ sumo_rl_drive/CombinedControlPixels-v0:
   target_entropy: auto  # table 4.1: -dim A (SB3 'auto')
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveCombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -86,7 +86,7 @@ sumo_rl_drive/AdaptiveCombinedControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorSACPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -97,7 +97,7 @@ sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
   target_entropy: auto  # table 4.1: -dim A (SB3 'auto')
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/ObstacleAvoidance-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorSACPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -108,7 +108,7 @@ sumo_rl_drive/ObstacleAvoidance-v0:
   target_entropy: auto  # table 4.1: -dim A (SB3 'auto')
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/Navigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorSACPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -119,7 +119,7 @@ sumo_rl_drive/Navigation-v0:
   target_entropy: auto  # table 4.1: -dim A (SB3 'auto')
   policy_kwargs: dict(net_arch=[512, 512], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 512 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveNavigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorSACPolicy  # thesis 2.12.2: one extractor, trained by the critic

@@ -4,7 +4,7 @@
 # Read by default by: sumo-rl-drive zoo train --algo td3 --env <task>
 # (docs/experiments/zoo.md).
 sumo_rl_drive/CruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -17,7 +17,7 @@ sumo_rl_drive/CruiseControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -30,7 +30,7 @@ sumo_rl_drive/AdaptiveCruiseControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/LaneKeeping-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -43,7 +43,7 @@ sumo_rl_drive/LaneKeeping-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/LaneKeepingPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -56,7 +56,7 @@ sumo_rl_drive/LaneKeepingPixels-v0:
   target_noise_clip: 0.5  # table 4.1 (= SB3 default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/CombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -69,7 +69,7 @@ sumo_rl_drive/CombinedControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/CombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -82,7 +82,7 @@ sumo_rl_drive/CombinedControlPixels-v0:
   target_noise_clip: 0.5  # table 4.1 (= SB3 default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveCombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -95,7 +95,7 @@ sumo_rl_drive/AdaptiveCombinedControl-v0:
   policy_kwargs:
     net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
 sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -108,7 +108,7 @@ sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
   target_noise_clip: 0.5  # table 4.1 (= SB3 default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/ObstacleAvoidance-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -121,7 +121,7 @@ sumo_rl_drive/ObstacleAvoidance-v0:
   target_noise_clip: 0.5  # table 4.1 (= SB3 default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/Navigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic
@@ -134,7 +134,7 @@ sumo_rl_drive/Navigation-v0:
   target_noise_clip: 0.5  # table 4.1 (= SB3 default)
   policy_kwargs: dict(net_arch=[512, 512], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor)  # net_arch: table 4.1: 2 hidden layers of 512 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector
 sumo_rl_drive/AdaptiveNavigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTD3Policy  # thesis 2.12.2: one extractor, trained by the critic

@@ -4,7 +4,7 @@
 # Read by default by: sumo-rl-drive zoo train --algo tqc --env <task>
 # (docs/experiments/zoo.md).
 sumo_rl_drive/CruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -18,7 +18,7 @@ sumo_rl_drive/CruiseControl-v0:
     n_critics: 2  # table 4.1: n (= sb3-contrib default)
     n_quantiles: 25  # table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/AdaptiveCruiseControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -32,7 +32,7 @@ sumo_rl_drive/AdaptiveCruiseControl-v0:
     n_critics: 2  # table 4.1: n (= sb3-contrib default)
     n_quantiles: 25  # table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/LaneKeeping-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -46,7 +46,7 @@ sumo_rl_drive/LaneKeeping-v0:
     n_critics: 2  # table 4.1: n (= sb3-contrib default)
     n_quantiles: 25  # table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/LaneKeepingPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTQCPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -58,7 +58,7 @@ sumo_rl_drive/LaneKeepingPixels-v0:
   top_quantiles_to_drop_per_net: 2  # table 4.1: d (= sb3-contrib default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor, n_critics=2, n_quantiles=25)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector; n_critics: table 4.1: n (= sb3-contrib default); n_quantiles: table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/CombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -72,7 +72,7 @@ sumo_rl_drive/CombinedControl-v0:
     n_critics: 2  # table 4.1: n (= sb3-contrib default)
     n_quantiles: 25  # table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/CombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTQCPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -84,7 +84,7 @@ sumo_rl_drive/CombinedControlPixels-v0:
   top_quantiles_to_drop_per_net: 2  # table 4.1: d (= sb3-contrib default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor, n_critics=2, n_quantiles=25)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector; n_critics: table 4.1: n (= sb3-contrib default); n_quantiles: table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/AdaptiveCombinedControl-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: MlpPolicy
@@ -98,7 +98,7 @@ sumo_rl_drive/AdaptiveCombinedControl-v0:
     n_critics: 2  # table 4.1: n (= sb3-contrib default)
     n_quantiles: 25  # table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTQCPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -110,7 +110,7 @@ sumo_rl_drive/AdaptiveCombinedControlPixels-v0:
   top_quantiles_to_drop_per_net: 2  # table 4.1: d (= sb3-contrib default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor, n_critics=2, n_quantiles=25)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector; n_critics: table 4.1: n (= sb3-contrib default); n_quantiles: table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/ObstacleAvoidance-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTQCPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -122,7 +122,7 @@ sumo_rl_drive/ObstacleAvoidance-v0:
   top_quantiles_to_drop_per_net: 2  # table 4.1: d (= sb3-contrib default)
   policy_kwargs: dict(net_arch=[256, 256], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor, n_critics=2, n_quantiles=25)  # net_arch: table 4.1: 2 hidden layers of 256 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector; n_critics: table 4.1: n (= sb3-contrib default); n_quantiles: table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/Navigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTQCPolicy  # thesis 2.12.2: one extractor, trained by the critic
@@ -134,7 +134,7 @@ sumo_rl_drive/Navigation-v0:
   top_quantiles_to_drop_per_net: 2  # table 4.1: d (= sb3-contrib default)
   policy_kwargs: dict(net_arch=[512, 512], features_extractor_class=__import__('sumo_rl_drive.algos').algos.ImageVectorExtractor, n_critics=2, n_quantiles=25)  # net_arch: table 4.1: 2 hidden layers of 512 units (f_π, used for every network); features_extractor_class: thesis 2.12.3: CNN + vector; n_critics: table 4.1: n (= sb3-contrib default); n_quantiles: table 4.1: m (= sb3-contrib default)
 sumo_rl_drive/AdaptiveNavigation-v0:
-  n_timesteps: 50000  # project: the budget of sumo-rl-drive train (--steps)
+  n_timesteps: 100000  # project: the budget of sumo-rl-drive train (--steps)
   env_kwargs:
     action_type: continuous
   policy: sumo_rl_drive.algos.SharedExtractorTQCPolicy  # thesis 2.12.2: one extractor, trained by the critic
