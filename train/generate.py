@@ -93,7 +93,7 @@ SHARED_POLICY = {
 
 Entry = tuple[str, Any, str]  # (key, value, source comment); a list value = nested mapping
 
-_MAIN_JOB = "project (make train in 15 min on 2 cores)"
+_MAIN_JOB = "project (the main job, make train, on 2 cores)"
 TUNED: dict[tuple[str, str], list[Entry]] = {
     ("LaneKeeping-v0", "sac"): [
         (

@@ -8,8 +8,8 @@ batch_size: 256  # table 4.1 (= SB3 default)
 tau: 0.005  # table 4.1 (= SB3 default)
 target_update_interval: 1  # table 4.1: target update C = 1 (= SB3 default)
 target_entropy: auto  # table 4.1: -dim A (SB3 'auto')
-normalize_observations: true  # project (make train in 15 min on 2 cores): velocity ~80 km/h beside curvature ~0.005 1/m; unscaled: 0.47-0.60 reward/step after 40,000-90,000 steps
-learning_rate: 0.001  # project (make train in 15 min on 2 cores): 0.82 reward/step after 20,000 steps (3e-4: 0.62)
-gamma: 0.98  # project (make train in 15 min on 2 cores): 0.80 reward/step after 20,000 steps (0.99: 60,000)
+normalize_observations: true  # project (the main job, make train, on 2 cores): velocity ~80 km/h beside curvature ~0.005 1/m; unscaled: 0.47-0.60 reward/step after 40,000-90,000 steps
+learning_rate: 0.001  # project (the main job, make train, on 2 cores): 0.82 reward/step after 20,000 steps (3e-4: 0.62)
+gamma: 0.98  # project (the main job, make train, on 2 cores): 0.80 reward/step after 20,000 steps (0.99: 60,000)
 policy_kwargs:
-  net_arch: [64, 64]  # project (make train in 15 min on 2 cores): ~170 steps/s here, table 4.1's 2 x 256 70-90
+  net_arch: [64, 64]  # project (the main job, make train, on 2 cores): ~170 steps/s here, table 4.1's 2 x 256 70-90
