@@ -26,7 +26,6 @@ import statistics
 from collections.abc import Callable, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
-from importlib import metadata
 from pathlib import Path
 from typing import Any, ClassVar, TypeVar
 
@@ -34,7 +33,9 @@ from rich.console import JustifyMethod
 from rich.table import Table
 from rich.text import Text
 
+from sumo_rl_drive.common.waiting import usable_cores
 from sumo_rl_drive.errors import ConfigError
+from sumo_rl_drive.experiments.provenance import installed_version
 
 __all__ = [
     "PACKAGES",
@@ -156,25 +157,17 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
-def _version(package: str) -> str | None:
-    try:
-        return metadata.version(package)
-    except metadata.PackageNotFoundError:
-        return None
-
-
 def machine_info() -> dict[str, Any]:
     """The machine now: CPU model, cores (all, and those this process may use), load average
     (1, 5 and 15 minutes), Python, the platform and :data:`PACKAGES`' versions."""
-    usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return {
         "cpu": _cpu_model(),
         "cores": os.cpu_count(),
-        "usable_cores": usable,
+        "usable_cores": usable_cores(),
         "load_average": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
         "python": platform.python_version(),
         "platform": platform.platform(),
-        "packages": {p: _version(p) for p in PACKAGES},
+        "packages": {p: installed_version(p) for p in PACKAGES},
     }
 
 

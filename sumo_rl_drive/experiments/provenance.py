@@ -23,7 +23,8 @@ _DISTRIBUTIONS = {
 }
 
 
-def _version(distribution: str) -> str | None:
+def installed_version(distribution: str) -> str | None:
+    """The installed version of ``distribution``, or None where it is not installed."""
     try:
         return metadata.version(distribution)
     except metadata.PackageNotFoundError:
@@ -56,7 +57,7 @@ def versions() -> dict[str, Any]:
 
     return {
         "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-        "packages": {key: _version(dist) for key, dist in _DISTRIBUTIONS.items()},
+        "packages": {key: installed_version(dist) for key, dist in _DISTRIBUTIONS.items()},
         "sumo": libsumo.getVersion()[1] if hasattr(libsumo, "getVersion") else None,
         "git": git_commit(),
         "python": sys.version.split()[0],
@@ -66,4 +67,4 @@ def versions() -> dict[str, Any]:
     }
 
 
-__all__ = ["git_commit", "versions"]
+__all__ = ["git_commit", "installed_version", "versions"]
