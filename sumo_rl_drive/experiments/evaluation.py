@@ -122,7 +122,7 @@ def run_episodes(
         while not (term or trunc):
             obs, r, term, trunc, info = env.step(act(obs))
             total += float(r)
-            steps += 1
+            steps += int(info.get("sim_steps", 1))
         success = bool(info.get("is_success", False))
         results.append(EpisodeResult(int(seed), total, steps, bool(term), bool(trunc), success))
     return EvalResult.from_episodes(results)
