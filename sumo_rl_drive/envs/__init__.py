@@ -45,13 +45,14 @@ def task_of_class(cls: type, table: Mapping[str, str], inherited: str = "") -> s
 
 
 def make_task(task: str, **kwargs: Any) -> gym.Env[Any, Any]:
-    """Build a task's env; tasks whose scenario stacks frames come wrapped in FrameStack."""
+    """Build a task's env; tasks whose scenario stacks frames come wrapped in FrameStack
+    (not with ``observation="privileged"``: that vector describes one step)."""
     import importlib
 
     module, cls_name = ENVS[task].split(":")
     env: gym.Env[Any, Any] = getattr(importlib.import_module(module), cls_name)(**kwargs)
     stack = env.unwrapped.config.frame_stack  # type: ignore[attr-defined]
-    if stack > 1:
+    if stack > 1 and kwargs.get("observation", "default") == "default":
         from sumo_rl_drive.wrappers import FrameStack
 
         env = FrameStack(env, stack)

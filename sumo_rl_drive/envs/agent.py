@@ -228,8 +228,10 @@ class EgoAgent:
         if pose is not None:
             offset, heading, width, lane = pose.offset, pose.heading_error, pose.width, pose.lane
             curvature = self.road.curvature(pose.lane, pose.s)
+            lane_s = pose.s
         else:
             offset, heading, width, lane, curvature = math.inf, 0.0, 0.0, "", 0.0
+            lane_s = math.nan
         lane_change = LaneChange.NONE
         if not reset:
             lane_change = self.road.lane_change(self._prev_lane, ego.last_lane)
@@ -249,6 +251,7 @@ class EgoAgent:
         if self._target is not None:
             target_speed = self._target(self.road_left())
         instruction, to_target, success, target = 0, math.nan, False, None
+        route: tuple[str, ...] = ()
         if self.navigator is not None:
             s_on_lane = pose.s if pose is not None else 0.0
             nav = self.navigator.status(engine, lane, s_on_lane, box.x, box.y, speed_kmh)
@@ -260,10 +263,13 @@ class EgoAgent:
             target_speed = nav.target_speed
             target = self.navigator.target_xy
             success = success and not terminal
+            plan = self.navigator.plan
+            route = plan.route.edges if plan is not None else ()
         obstacle = (
             np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool) if n.types else _NO_FLAGS
         )
-        scene = Scene(box, ego.z, centres, yaws, n.length, n.width, obstacle, target)
+        scene = Scene(box, ego.z, centres, yaws, n.length, n.width, obstacle, target, n.speed)
+        junction = report.junction
         return DrivingState(
             vehicle=vehicle,
             controls=controls,
@@ -286,6 +292,10 @@ class EgoAgent:
             max_offset=self.config.max_offset,
             terminal=terminal,
             scene=scene,
+            lane_s=lane_s,
+            obstacles=report.obstacles,
+            route=route,
+            right_of_way=junction.right_of_way if junction is not None else None,
         )
 
     def info(self) -> dict[str, Any]:

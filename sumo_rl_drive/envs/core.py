@@ -20,7 +20,13 @@ from sumo_rl_drive.envs.agent import EGO, EgoAgent
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.errors import ResetNeededError
 from sumo_rl_drive.envs.navigator import Navigator
-from sumo_rl_drive.envs.observations import VECTORS, PixelObservation, VectorObservation
+from sumo_rl_drive.envs.observations import (
+    VECTORS,
+    Observation,
+    PixelObservation,
+    VectorObservation,
+)
+from sumo_rl_drive.envs.privileged import PrivilegedObservation
 from sumo_rl_drive.envs.rewards import REWARDS
 from sumo_rl_drive.envs.solo import SoloEngine
 from sumo_rl_drive.envs.spawn import resolve_spawns
@@ -36,6 +42,7 @@ from sumo_rl_drive.sim.twins import virtual_report
 from sumo_rl_drive.vehicle.ego import EgoVehicle
 
 RESET_OPTIONS = ("spawn",)  # the keys reset(options=...) takes
+OBSERVATION_MODES = ("default", "privileged")  # the values of the observation= argument
 
 
 Isolation = Literal["auto", "process", "inprocess"]
@@ -86,14 +93,17 @@ class TaskSim:
         )
         self.session: SumoSession | None = None
 
-    def new_agent(self, vid: str, streams: str | None = None) -> EgoAgent:
-        """A car of this task with its own observation and reward objects."""
-        names = VECTORS[self.config.observation]
-        observation: VectorObservation | PixelObservation
-        if self.config.pixels:
-            observation = PixelObservation(names, self._scene_renderer())
-        else:
-            observation = VectorObservation(names)
+    def new_agent(
+        self, vid: str, streams: str | None = None, observation: Observation | None = None
+    ) -> EgoAgent:
+        """A car of this task with its own observation and reward objects (``observation``
+        replaces the task's own)."""
+        if observation is None:
+            names = VECTORS[self.config.observation]
+            if self.config.pixels:
+                observation = PixelObservation(names, self._scene_renderer())
+            else:
+                observation = VectorObservation(names)
         reward = REWARDS[self.config.reward]
         return EgoAgent(vid, self.config, self.road, self.action_spec, observation, reward, streams)
 
@@ -136,6 +146,13 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
             process down, and a lost worker is replaced without the agent noticing) or
             "inprocess".
         sim_timeout: a worker that does not answer a step within this is replaced [s].
+        observation: "default" (the task's own observation) or "privileged" (a flat float32
+            vector of what the task's image shows, given as numbers; see
+            :mod:`sumo_rl_drive.envs.privileged`). Either way
+            :meth:`privileged_observation` returns the privileged vector.
+
+    Raises:
+        ConfigError: an ``observation`` that is not one of :data:`OBSERVATION_MODES`.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
@@ -148,11 +165,22 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
         network: str | Path | None = None,
         sim_isolation: Isolation = "auto",
         sim_timeout: float = 10.0,
+        observation: str = "default",
     ) -> None:
+        if not isinstance(observation, str) or observation not in OBSERVATION_MODES:
+            raise ConfigError(
+                f"{config.name}: observation={observation!r} is not an observation mode; "
+                f"known: {', '.join(map(repr, OBSERVATION_MODES))}"
+            )
         TaskSim.__init__(
             self, config, action_type, render_mode, network, sim_isolation, sim_timeout
         )
-        self.agent = self.new_agent(EGO, streams="env")
+        self.observation_mode = observation
+        self._privileged = PrivilegedObservation.for_task(self.config, self.road)
+        self.privileged_observation_space = self._privileged.space()
+        self.agent = self.new_agent(
+            EGO, streams="env", observation=self._privileged if observation != "default" else None
+        )
         self._virtual = virtual_report(EGO)  # SUMO's report of an ego without a twin
         self._solo = self.config.solo  # (a frozen config: computed once, read every step)
         self._solo_engine: SoloEngine | None = None  # for this session (solo tasks)
@@ -190,6 +218,19 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
     def road_left(self) -> float:
         """Distance from the ego to the end of the straight road it started on [m]."""
         return self.agent.road_left()
+
+    def privileged_observation(self) -> np.ndarray:
+        """The privileged vector (float32, in :attr:`privileged_observation_space`) of the
+        current state, whatever the observation mode: what a privileged teacher sees.
+
+        Raises:
+            ResetNeededError: no state (never reset, or the last reset failed).
+        """
+        state = self.agent.state
+        if state is None:
+            raise ResetNeededError(f"{self.config.name}: no state yet; call reset() first")
+        obs: np.ndarray = self._privileged.observe(state)
+        return obs
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(

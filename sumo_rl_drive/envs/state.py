@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -9,6 +10,7 @@ from numpy.typing import NDArray
 
 from sumo_rl_drive.common.frozen import fast_init
 from sumo_rl_drive.road.base import LaneChange
+from sumo_rl_drive.sim.obstacles import Obstacle
 from sumo_rl_drive.vehicle.collision import Collision
 from sumo_rl_drive.vehicle.dynamics import VehicleState
 from sumo_rl_drive.vehicle.geometry import Box2D
@@ -36,6 +38,8 @@ class Scene:
         centres: other vehicles' body centres (N, 2) [m].
         yaws: (N,) [rad]; lengths, widths: (N,) [m]; obstacle: (N,) whether each is an obstacle.
         target: navigation target (x, y) [m], or None.
+        speeds: (N,) the other vehicles' speeds [m/s] (None: not known; the privileged
+            observation reads them).
     """
 
     ego: Box2D
@@ -46,6 +50,7 @@ class Scene:
     widths: NDArray[np.float64]
     obstacle: NDArray[np.bool_]
     target: tuple[float, float] | None = None
+    speeds: NDArray[np.float64] | None = None
 
 
 @fast_init
@@ -74,6 +79,14 @@ class DrivingState:
         max_offset: the task's o_m [m] (inf where it has none).
         terminal: the step ends the episode (too large an offset or a collision).
         scene: what a renderer draws.
+        lane_s: where the ego's body centre is along ``lane`` [m] (NaN when no lane).
+        obstacles: the active obstacles placed for the ego (obstacle avoidance).
+        route: the navigation route's edges (the current plan; empty without navigation).
+        right_of_way: whether the ego has the right of way at its current or next junction
+            within 50 m (``info["right_of_way"]``; None: no junction, or not known).
+
+    The last four are read only by the privileged observation
+    (:mod:`sumo_rl_drive.envs.privileged`).
     """
 
     vehicle: VehicleState
@@ -97,6 +110,10 @@ class DrivingState:
     max_offset: float
     terminal: bool
     scene: Scene
+    lane_s: float = math.nan
+    obstacles: tuple[Obstacle, ...] = ()
+    route: tuple[str, ...] = ()
+    right_of_way: bool | None = None
 
     @property
     def speed_kmh(self) -> float:

@@ -25,6 +25,8 @@ class TaskEnv(DrivingEnv):
         sim_isolation: "auto", "process" (SUMO always in a worker process, replaced when it
             is lost) or "inprocess" (see :class:`DrivingEnv`).
         sim_timeout: a worker that does not answer a step within this is replaced [s].
+        observation: "default" (the task's observation) or "privileged" (its privileged
+            vector, a float32 Box, never frame-stacked; see docs/envs.md).
     """
 
     TASK: ClassVar[str] = ""
@@ -44,7 +46,10 @@ class TaskEnv(DrivingEnv):
         config: TaskConfig | None = None,
         sim_isolation: Isolation = "auto",
         sim_timeout: float = 10.0,
+        observation: str = "default",
         **unexpected: Any,
     ) -> None:
         config = task_config(self.TASK, scenario, network, config, unexpected)
-        super().__init__(config, action_type, render_mode, network, sim_isolation, sim_timeout)
+        super().__init__(
+            config, action_type, render_mode, network, sim_isolation, sim_timeout, observation
+        )
