@@ -6,6 +6,8 @@ code base (policies, replay buffers, logger, callbacks, VecEnvs, save/load):
 - :class:`DoubleDQN` (``sumo_rl_drive.algos.double_dqn``), SB3's DQN with the double-Q target;
 - :class:`IQN` (``sumo_rl_drive.algos.iqn``), implicit quantile networks on sb3-contrib's QR-DQN;
 - :class:`ImageVectorExtractor`, the Nature-CNN + vector features extractor of the pixel tasks;
+- :class:`AugmentedDictReplayBuffer`, SB3's ``DictReplayBuffer`` with DrQ's random-shift image
+  augmentation of the sampled observations and next observations;
 - ``SharedExtractor*Policy``, actor-critic policies whose shared extractor is trained by the
   critic loss only (thesis 2.12.2; stock SB3 trains it with the actor loss).
 
@@ -17,6 +19,7 @@ from sb3_contrib import QRDQN, TQC
 from stable_baselines3 import DDPG, DQN, SAC, TD3
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
+from sumo_rl_drive.algos.common.augmentation import AugmentedDictReplayBuffer
 from sumo_rl_drive.algos.common.extractors import ImageVectorExtractor
 from sumo_rl_drive.algos.common.losses import sampled_quantile_huber_loss
 from sumo_rl_drive.algos.common.policies import (
@@ -61,6 +64,7 @@ __all__ = [
     "DISCRETE_ALGORITHMS",
     "IQN",
     "SHARED_EXTRACTOR_POLICIES",
+    "AugmentedDictReplayBuffer",
     "DoubleDQN",
     "IQNPolicy",
     "ImageVectorExtractor",
