@@ -20,6 +20,8 @@ from typing import Any, SupportsFloat
 import gymnasium as gym
 import numpy as np
 
+from sumo_rl_drive.errors import ConfigError
+
 
 class ActionRepeat(gym.Wrapper[Any, Any, Any, Any], gym.utils.RecordConstructorArgs):
     """Apply each action ``repeat`` times, summing the rewards.
@@ -40,7 +42,7 @@ class ActionRepeat(gym.Wrapper[Any, Any, Any, Any], gym.utils.RecordConstructorA
             from ``info["sim_steps"] == 1``).
 
     Raises:
-        ValueError: if ``repeat`` is not an int >= 1.
+        ConfigError: (a ValueError) if ``repeat`` is not an int >= 1.
 
     Example:
         >>> import gymnasium as gym
@@ -51,9 +53,9 @@ class ActionRepeat(gym.Wrapper[Any, Any, Any, Any], gym.utils.RecordConstructorA
 
     def __init__(self, env: gym.Env[Any, Any], repeat: int = 2) -> None:
         if isinstance(repeat, bool) or not isinstance(repeat, int | np.integer):
-            raise ValueError(f"ActionRepeat: repeat must be an int >= 1, got {repeat!r}")
+            raise ConfigError(f"ActionRepeat: repeat must be an int >= 1, got {repeat!r}")
         if repeat < 1:
-            raise ValueError(f"ActionRepeat: repeat must be an int >= 1, got {repeat}")
+            raise ConfigError(f"ActionRepeat: repeat must be an int >= 1, got {repeat}")
         gym.utils.RecordConstructorArgs.__init__(self, repeat=int(repeat))
         gym.Wrapper.__init__(self, env)
         self.repeat: int = int(repeat)
