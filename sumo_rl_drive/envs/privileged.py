@@ -16,7 +16,8 @@ follows from its configuration (:func:`privileged_groups`):
   the lanes to the left and right;
 * ``front`` (a front vehicle, traffic or obstacles): distance to what is ahead in the lane
   and the relative velocity;
-* ``obstacle`` (obstacles): the nearest obstacle in the ego frame and its lane;
+* ``obstacle`` (obstacles): the nearest obstacle: its distance along the road, its lane
+  relative to the ego's, its place in the ego frame;
 * ``neighbours`` (a front vehicle or traffic): the :data:`K` nearest vehicles in the ego
   frame, nearest first, zeros and presence 0 where fewer;
 * ``junction`` (navigation): instruction, distance to the target, distance to the junction;
@@ -115,9 +116,12 @@ PRIVILEGED_FEATURES: dict[str, PrivilegedFeature] = {
     "front_distance": _f(0.0, NO_FRONT_DISTANCE, "m", "gap to the vehicle ahead (100: none)"),
     "relative_velocity": _f(-200.0, 200.0, "km/h", "its velocity minus the ego's (0: none)"),
     "obstacle_present": _f(0.0, 1.0, "flag", "1 when an obstacle is placed"),
-    "obstacle_x": _f(-20.0, NO_OBSTACLE_X, "m", "ego-frame x of the nearest obstacle's centre"),
-    "obstacle_y": _f(-20.0, 20.0, "m", "ego-frame y of the nearest obstacle's centre (left +)"),
+    "obstacle_distance": _f(
+        -20.0, NO_OBSTACLE_X, "m", "along the road, ego centre to the nearest obstacle's centre"
+    ),
     "obstacle_lane": _f(-4.0, 4.0, "lanes", "its lane index minus the ego's (left +)"),
+    "obstacle_x": _f(-20.0, NO_OBSTACLE_X, "m", "ego-frame x of its centre"),
+    "obstacle_y": _f(-50.0, 50.0, "m", "ego-frame y of its centre (left +)"),
     **_neighbour_features(),
     # navigation
     "instruction": _f(0.0, 5.0, "code", "navigation instruction (as the pixel vector)"),
@@ -240,17 +244,47 @@ def _front(s: DrivingState, road: RoadMap) -> list[float]:
     return [s.front_distance, s.front_speed - s.speed_kmh]
 
 
+def road_distance(
+    road: RoadMap, lane_id: str, s: float, target_lane: str, target_s: float, limit: float = 150.0
+) -> float:
+    """Signed distance [m] along the road from ``s`` on ``lane_id`` to ``target_s`` on
+    ``target_lane`` (a lane of the same road or of one ahead or behind it, lane-following);
+    NaN when the target's road is not within ``limit`` metres."""
+    target_road = road.lanes[target_lane].road
+    lane = road.lanes[lane_id]
+    travelled = -s
+    while travelled <= limit:
+        if lane.road == target_road:
+            return travelled + target_s
+        if lane.next_straight is None:
+            break
+        travelled += lane.length
+        lane = road.lanes[lane.next_straight]
+    back, prev = s, road.lanes[lane_id].prev_straight
+    while prev is not None and back <= limit:
+        p = road.lanes[prev]
+        if p.road == target_road:
+            return -(back + p.length - target_s)
+        back += p.length
+        prev = p.prev_straight
+    return math.nan
+
+
 def _obstacle(s: DrivingState, road: RoadMap) -> list[float]:
     if not s.obstacles:
-        return [0.0, NO_OBSTACLE_X, 0.0, 0.0]
+        return [0.0, NO_OBSTACLE_X, 0.0, NO_OBSTACLE_X, 0.0]
     ego = s.scene.ego
     c, sn = math.cos(ego.yaw), math.sin(ego.yaw)
     ob = min(s.obstacles, key=lambda o: math.hypot(o.x - ego.x, o.y - ego.y))
     dx, dy = ob.x - ego.x, ob.y - ego.y
-    lanes = 0.0
-    if s.lane and ob.lane in road.lanes:
+    x, y = c * dx + sn * dy, -sn * dx + c * dy
+    along, lanes = x, 0.0  # without a lane: the ego-frame distance
+    if s.lane and not math.isnan(s.lane_s) and ob.lane in road.lanes:
         lanes = float(road.lanes[ob.lane].index - road.lanes[s.lane].index)
-    return [1.0, c * dx + sn * dy, -sn * dx + c * dy, lanes]
+        ob_s = road.project(ob.lane, ob.x, ob.y).s
+        d = road_distance(road, s.lane, s.lane_s, ob.lane, ob_s)
+        along = x if math.isnan(d) else d
+    return [1.0, along, lanes, x, y]
 
 
 def _neighbours(s: DrivingState, road: RoadMap) -> list[float]:
@@ -305,7 +339,10 @@ GROUPS: dict[str, Group] = {
         _lane,
     ),
     "front": Group(("front_distance", "relative_velocity"), _front),
-    "obstacle": Group(("obstacle_present", "obstacle_x", "obstacle_y", "obstacle_lane"), _obstacle),
+    "obstacle": Group(
+        ("obstacle_present", "obstacle_distance", "obstacle_lane", "obstacle_x", "obstacle_y"),
+        _obstacle,
+    ),
     "neighbours": Group(tuple(_neighbour_features()), _neighbours),
     "junction": Group(("instruction", "distance_to_target", "junction_distance"), _junction),
     "right_of_way": Group(("right_of_way",), _right_of_way),
