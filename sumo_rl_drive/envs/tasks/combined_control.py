@@ -57,6 +57,8 @@ class CombinedControlPixelsEnv(TaskEnv):
 
     ## Arguments
     As CombinedControl-v0 (scenario default `scenarios/CombinedControlPixels-v0.yaml`).
+    `observation="privileged"`: `Box(18,)` float32 instead, what the image shows as numbers
+    (docs/envs.md, "Privileged observation").
 
     ## Version History
     - v0: first version.
@@ -114,6 +116,8 @@ class AdaptiveCombinedControlPixelsEnv(TaskEnv):
 
     ## Arguments
     As CombinedControl-v0 (scenario default `scenarios/AdaptiveCombinedControlPixels-v0.yaml`).
+    `observation="privileged"`: `Box(48,)` float32 instead, one step unstacked, what the images
+    show as numbers (docs/envs.md, "Privileged observation").
 
     ## Version History
     - v0: first version.

@@ -66,6 +66,8 @@ class LaneKeepingPixelsEnv(LaneKeepingEnv):
 
     ## Arguments
     As LaneKeeping-v0 (scenario default `scenarios/LaneKeepingPixels-v0.yaml`).
+    `observation="privileged"`: `Box(17,)` float32 instead, what the image shows as numbers
+    (docs/envs.md, "Privileged observation").
 
     ## Version History
     - v0: first version.

@@ -34,7 +34,9 @@ class NavigationEnv(TaskEnv):
 
     ## Arguments
     `action_type`, `render_mode`, `scenario` (default `scenarios/Navigation-v0.yaml`),
-    `network` (any SUMO network with junctions, e.g. one made from OpenStreetMap).
+    `network` (any SUMO network with junctions, e.g. one made from OpenStreetMap),
+    `observation` ("default"; "privileged": `Box(21,)` float32 instead, what the image shows as
+    numbers, docs/envs.md "Privileged observation").
 
     ## Version History
     - v0: first version.
@@ -73,6 +75,8 @@ class AdaptiveNavigationEnv(TaskEnv):
 
     ## Arguments
     As Navigation-v0 (scenario default `scenarios/AdaptiveNavigation-v0.yaml`).
+    `observation="privileged"`: `Box(52,)` float32 instead, one step unstacked, what the images
+    show as numbers (docs/envs.md, "Privileged observation").
 
     ## Version History
     - v0: first version.

@@ -32,7 +32,8 @@ class ObstacleAvoidanceEnv(TaskEnv):
 
     ## Arguments
     `action_type`, `render_mode`, `scenario` (default `scenarios/ObstacleAvoidance-v0.yaml`),
-    `network`.
+    `network`, `observation` ("default"; "privileged": `Box(24,)` float32 instead, what the
+    image shows as numbers, docs/envs.md "Privileged observation").
 
     ## Version History
     - v0: first version.
