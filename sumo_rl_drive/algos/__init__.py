@@ -20,6 +20,13 @@ from stable_baselines3 import DDPG, DQN, SAC, TD3
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from sumo_rl_drive.algos.common.augmentation import AugmentedDictReplayBuffer
+from sumo_rl_drive.algos.common.encoder import (
+    FeatureReplayBuffer,
+    FrozenEncoderExtractor,
+    PixelEncoder,
+    attach_encoder,
+    set_encoder_weights,
+)
 from sumo_rl_drive.algos.common.extractors import ImageVectorExtractor
 from sumo_rl_drive.algos.common.losses import sampled_quantile_huber_loss
 from sumo_rl_drive.algos.common.policies import (
@@ -66,10 +73,15 @@ __all__ = [
     "SHARED_EXTRACTOR_POLICIES",
     "AugmentedDictReplayBuffer",
     "DoubleDQN",
+    "FeatureReplayBuffer",
+    "FrozenEncoderExtractor",
     "IQNPolicy",
     "ImageVectorExtractor",
+    "PixelEncoder",
     "SharedExtractorSACPolicy",
     "SharedExtractorTD3Policy",
     "SharedExtractorTQCPolicy",
+    "attach_encoder",
     "sampled_quantile_huber_loss",
+    "set_encoder_weights",
 ]

@@ -26,6 +26,11 @@ def _eval_row(table: Table, name: str, ev: dict[str, Any], navigation: bool) -> 
 def _cmd_train(args: argparse.Namespace) -> int:
     from sumo_rl_drive.experiments.run import RunSpec, parse_overrides, train_run
 
+    if args.teacher is not None:  # distillation (docs/experiments/distillation.md)
+        from sumo_rl_drive.cli.distill import cmd_distill
+
+        return cmd_distill(args)
+
     spec = validated(
         RunSpec,
         "train",
@@ -139,11 +144,33 @@ def add_parser(sub: Any) -> None:
         help="keep every checkpoint model, or the latest only (all are evaluated)",
     )  # fmt: skip
     tr.add_argument(
-        "--hyperparameters", metavar="DIR", help="folder of hyperparameter files (default train/)"
+        "--hyperparameters", metavar="PROFILE|DIR",
+        help="hyperparameter files: a profile (thesis, the default; cpu: pixel tasks on a frozen "
+        "pretrained encoder, docs/algorithms/pixels-on-cpu.md) or a folder",
     )
     tr.add_argument(
         "--no-baseline", dest="baseline", action="store_false",
         help="skip the baseline controller's evaluation at the end",
     )  # fmt: skip
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
+    ds = tr.add_argument_group(
+        "distillation (DAgger, docs/experiments/distillation.md)",
+        "with --teacher a pixel student is distilled from the teacher; --steps is not used",
+    )
+    ds.add_argument(
+        "--teacher", metavar="RUN_FOLDER|baseline",
+        help="distil this teacher into the pixel student: 'baseline' (the task's controller) "
+        "or a run folder trained on the task or its vector sibling",
+    )  # fmt: skip
+    ds.add_argument("--labels", type=int, help="teacher labels per DAgger iteration")
+    ds.add_argument("--iterations", type=int, help="DAgger iterations")
+    ds.add_argument(
+        "--finetune-steps", type=int, default=0,
+        help="environment steps of RL fine-tuning after distillation (default 0)",
+    )  # fmt: skip
+    ds.add_argument(
+        "--distill", action="append", metavar="KEY=VALUE",
+        help="another distillation setting (epochs, batch_size, learning_rate, beta, "
+        "dataset_cap, episode_steps; the value in YAML)",
+    )  # fmt: skip
     tr.set_defaults(func=_cmd_train)

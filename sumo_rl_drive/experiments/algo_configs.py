@@ -27,7 +27,12 @@ from stable_baselines3.common.noise import NormalActionNoise
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from stable_baselines3.common.type_aliases import GymEnv
 
-from sumo_rl_drive.algos import SHARED_EXTRACTOR_POLICIES, ImageVectorExtractor
+from sumo_rl_drive.algos import (
+    SHARED_EXTRACTOR_POLICIES,
+    FeatureReplayBuffer,
+    FrozenEncoderExtractor,
+    ImageVectorExtractor,
+)
 
 ActionType = Literal["discrete", "continuous"]
 
@@ -146,7 +151,45 @@ class ActionNoise(_Frozen):
         )
 
 
-META_KEYS = frozenset({"action_type", "policy", "policy_kwargs", "normalize_observations"})
+class EncoderSpec(_Frozen):
+    """A frozen image encoder pretrained before RL, whose features the replay buffer stores
+    (the CPU profile of the pixel tasks; :mod:`sumo_rl_drive.experiments.encoders`)."""
+
+    target: Literal["privileged", "autoencoder"] = Field(
+        default="privileged",
+        description=(
+            "what the encoder learns to give: the privileged vector of the same step (what "
+            "the image shows, as numbers) or the image itself (an autoencoder)"
+        ),
+    )
+    features_dim: PositiveInt = Field(default=64, description="encoder output size [units]")
+    frames: PositiveInt = Field(
+        default=20_000, description="frames collected with the noisy baseline controller [frames]"
+    )
+    epochs: PositiveInt = Field(default=8, description="passes over the frames [epochs]")
+    batch_size: PositiveInt = Field(default=128, description="mini-batch size [frames]")
+    learning_rate: PositiveFloat = Field(default=1e-3, description="Adam step size")
+    action_noise: float = Field(
+        default=0.3,
+        ge=0.0,
+        le=2.0,
+        description=(
+            "largest σ of the Gaussian noise on the baseline's actions while collecting; each "
+            "episode draws its σ from [0, action_noise] [action units]"
+        ),
+    )
+
+
+META_KEYS = frozenset(
+    {
+        "action_type",
+        "policy",
+        "policy_kwargs",
+        "normalize_observations",
+        "pretrained_encoder",
+        "augmentation",
+    }
+)
 """Keys of a file that are not constructor arguments of the algorithm as they stand."""
 
 
@@ -175,6 +218,20 @@ class OffPolicyConfig(_Frozen):
             "untouched) by a running mean and standard deviation (SB3's VecNormalize, clipped at "
             "10 standard deviations; rewards unchanged); the statistics are saved with every "
             "checkpoint and used to evaluate it"
+        ),
+    )
+    pretrained_encoder: EncoderSpec | None = Field(
+        default=None,
+        description=(
+            "learn on the features of a frozen, pretrained image encoder, stored in the replay "
+            "buffer in place of the images (policy MultiInputPolicy; none: learn the CNN by RL)"
+        ),
+    )
+    augmentation: Literal["none", "random_shift"] = Field(
+        default="none",
+        description=(
+            "image augmentation of every sampled mini-batch: none, or DrQ's random shift "
+            "(4-pixel replicate pad and random crop, obs and next obs independently)"
         ),
     )
     learning_rate: PositiveFloat = Field(description="Adam step size (all networks)")
@@ -235,6 +292,19 @@ class OffPolicyConfig(_Frozen):
             raise ValueError(
                 "policy_kwargs.features_extractor_kwargs given without features_extractor_class"
             )
+        if self.augmentation != "none" and self.policy == "MlpPolicy":
+            raise ValueError("augmentation needs images: use it on a pixel task's Dict policy")
+        if self.pretrained_encoder is not None:
+            if self.policy != "MultiInputPolicy":
+                raise ValueError(
+                    "pretrained_encoder needs policy MultiInputPolicy (the frozen encoder "
+                    "replaces the extractor that a SharedExtractor policy would train)"
+                )
+            if kwargs.features_extractor_class is not None or self.augmentation != "none":
+                raise ValueError(
+                    "pretrained_encoder sets the features extractor itself and stores features, "
+                    "not images: leave out policy_kwargs.features_extractor_class and augmentation"
+                )
         return self
 
     def algorithm_kwargs(self, env: GymEnv) -> dict[str, Any]:
@@ -243,6 +313,19 @@ class OffPolicyConfig(_Frozen):
         for name in META_KEYS:
             kwargs.pop(name)
         kwargs["policy_kwargs"] = self.policy_kwargs.to_sb3()
+        if self.pretrained_encoder is not None:
+            dim = self.pretrained_encoder.features_dim
+            kwargs["policy_kwargs"] |= {
+                "features_extractor_class": FrozenEncoderExtractor,
+                "features_extractor_kwargs": {"encoder_dim": dim},
+                "normalize_images": False,  # the encoder scales the images itself
+            }
+            kwargs["replay_buffer_class"] = FeatureReplayBuffer
+            kwargs["replay_buffer_kwargs"] = {"encoder_dim": dim}
+        if self.augmentation == "random_shift":
+            from sumo_rl_drive.algos.common.augmentation import AugmentedDictReplayBuffer
+
+            kwargs["replay_buffer_class"] = AugmentedDictReplayBuffer
         return kwargs
 
     def policy_class(self) -> str | type:

@@ -31,7 +31,7 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.type_aliases import GymEnv
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
 
-from sumo_rl_drive.algos import ALGORITHMS
+from sumo_rl_drive.algos import ALGORITHMS, attach_encoder, set_encoder_weights
 from sumo_rl_drive.common.resources import data_dir
 from sumo_rl_drive.common.yaml_files import read_mapping
 from sumo_rl_drive.envs import ENVS, NAMESPACE
@@ -42,6 +42,7 @@ from sumo_rl_drive.experiments.algo_configs import (
     ActionType,
     DDPGConfig,
     DQNConfig,
+    EncoderSpec,
     ExtractorKwargs,
     IQNConfig,
     OffPolicyConfig,
@@ -53,6 +54,7 @@ from sumo_rl_drive.experiments.algo_configs import (
     TQCConfig,
     TQCPolicyKwargs,
 )
+from sumo_rl_drive.experiments.encoders import EncoderArtifact, pretrained_encoder
 
 TASKS: tuple[str, ...] = tuple(ENVS)
 """The task ids that have hyperparameter files (``sumo_rl_drive.envs.ENVS``)."""
@@ -121,10 +123,28 @@ def _check_names(task: str, algo: str) -> AlgorithmSpec:
     return ALGORITHM_SPECS[algo]
 
 
+PROFILES: dict[str, str] = {"thesis": "", "cpu": "cpu"}
+"""Named sets of hyperparameter files, by the sub-folder of :func:`train_dir` that holds them:
+``thesis`` (thesis table 4.1, ``train/<task>/<algo>.yaml``, the default) and ``cpu`` (the CPU
+profile, ``train/cpu/<task>/<algo>.yaml``: pixel tasks learn on a frozen pretrained encoder's
+features; docs/algorithms/pixels-on-cpu.md)."""
+
+
+def profile_root(root: str | os.PathLike[str] | None) -> Path:
+    """The folder of a ``root`` argument: a profile name of :data:`PROFILES`, a folder, or
+    ``None`` (the thesis files)."""
+    if root is None:
+        return train_dir()
+    if isinstance(root, str) and root in PROFILES:
+        return train_dir() / PROFILES[root]
+    return Path(root)
+
+
 def hyperparameter_path(task: str, algo: str, root: str | os.PathLike[str] | None = None) -> Path:
-    """The file of a (task, algorithm) pair: ``<root>/<task>/<algo>.yaml``."""
+    """The file of a (task, algorithm) pair: ``<root>/<task>/<algo>.yaml`` (``root``: a folder
+    or a profile name of :data:`PROFILES`)."""
     _check_names(task, algo)
-    return (Path(root) if root is not None else train_dir()) / task / f"{algo}.yaml"
+    return profile_root(root) / task / f"{algo}.yaml"
 
 
 def _known_keys(model: type[BaseModel], loc: tuple[int | str, ...]) -> list[str]:
@@ -243,8 +263,14 @@ def build_model(
     device: str = "auto",
     verbose: int = 0,
     tensorboard_log: str | None = None,
+    task: str | None = None,
+    encoder: EncoderArtifact | None = None,
 ) -> OffPolicyAlgorithm:
     """The model of ``algo`` with the settings of ``config`` on ``env``.
+
+    A config with ``pretrained_encoder`` gets the encoder's weights from ``encoder``, or
+    pretrains (or reads from the cache) the encoder of ``task`` with ``seed``
+    (:func:`sumo_rl_drive.experiments.encoders.pretrained_encoder`).
 
     Raises:
         HyperparameterError: an unknown algorithm, a config of another algorithm, or an env
@@ -265,9 +291,15 @@ def build_model(
             f"{algo} needs a {wants.__name__} action space (action_type "
             f"{config.action_type!r}), the env has {env.action_space}"
         )
+    if config.pretrained_encoder is not None and encoder is None:
+        if task is None:
+            raise HyperparameterError(
+                "pretrained_encoder: give the task (or the encoder) to build this model"
+            )
+        encoder = pretrained_encoder(task, config.pretrained_encoder, seed)
     if config.normalize_observations:
         env = normalized(env)
-    return spec.cls(
+    model = spec.cls(
         config.policy_class(),
         env,
         seed=seed,
@@ -276,6 +308,11 @@ def build_model(
         tensorboard_log=tensorboard_log,
         **config.algorithm_kwargs(env),
     )
+    if config.pretrained_encoder is not None:
+        assert encoder is not None
+        set_encoder_weights(model.policy, encoder.state_dict)
+        attach_encoder(model)
+    return model
 
 
 def make_model(
@@ -288,6 +325,7 @@ def make_model(
     device: str = "auto",
     verbose: int = 0,
     tensorboard_log: str | None = None,
+    encoder: EncoderArtifact | None = None,
     **overrides: Any,
 ) -> OffPolicyAlgorithm:
     """Build the model of ``algo`` on ``task`` from its hyperparameter file.
@@ -303,6 +341,8 @@ def make_model(
         device: torch device of the model.
         verbose: SB3 verbosity.
         tensorboard_log: TensorBoard folder, or none.
+        encoder: the pretrained encoder of a file with ``pretrained_encoder`` (none: pretrain
+            it, or read it from the cache; see :func:`build_model`).
         **overrides: hyperparameters replacing the file's, validated like them (see
             :func:`with_overrides`), e.g. ``buffer_size=10_000``.
 
@@ -314,14 +354,16 @@ def make_model(
     if env is None:
         env = gym.make(f"{NAMESPACE}/{task}", action_type=config.action_type)
     return build_model(
-        algo, config, env, seed, device=device, verbose=verbose, tensorboard_log=tensorboard_log
-    )
+        algo, config, env, seed, device=device, verbose=verbose,
+        tensorboard_log=tensorboard_log, task=task, encoder=encoder,
+    )  # fmt: skip
 
 
 __all__ = [
     "ALGORITHM_NAMES",
     "ALGORITHM_SPECS",
     "FEATURES_EXTRACTORS",
+    "PROFILES",
     "TASKS",
     "TRAIN_DIR_ENV",
     "ActionNoise",
@@ -329,6 +371,7 @@ __all__ = [
     "AlgorithmSpec",
     "DDPGConfig",
     "DQNConfig",
+    "EncoderSpec",
     "ExtractorKwargs",
     "HyperparameterError",
     "HyperparameterFileNotFoundError",
@@ -346,6 +389,7 @@ __all__ = [
     "load_hyperparameters",
     "make_model",
     "normalized",
+    "profile_root",
     "resolve_hyperparameters",
     "train_dir",
     "with_overrides",

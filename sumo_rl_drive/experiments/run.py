@@ -30,11 +30,12 @@ from pydantic import (
     model_validator,
 )
 
-from sumo_rl_drive.algos import ALGORITHMS
+from sumo_rl_drive.algos import ALGORITHMS, attach_encoder
 from sumo_rl_drive.envs import ENVS, env_id
 from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.checkpoint import CheckpointState, load_buffer
+from sumo_rl_drive.experiments.encoders import EncoderArtifact
 from sumo_rl_drive.experiments.evaluation import (
     EvalResult,
     eval_seeds,
@@ -354,7 +355,14 @@ def _write_result(
         best=best,
         baseline=None if baseline is None else baseline.summary(),
     )
-    _write_json(paths.result, {"status": "finished", **dataclasses.asdict(result)})
+    extra: dict[str, Any] = {}
+    encoder = paths.root / "encoder.json"
+    if encoder.is_file():  # the pretraining's time is not in wall_s: it is cached across runs
+        import json
+
+        meta = json.loads(encoder.read_text())
+        extra["encoder_pretraining_s"] = 0.0 if meta.get("cached") else meta.get("wall_s")
+    _write_json(paths.result, {"status": "finished", **dataclasses.asdict(result), **extra})
     return result
 
 
@@ -428,6 +436,22 @@ def train_run(
     return _train(spec, config, paths, state, progress)
 
 
+def _pretrained_encoder(
+    spec: RunSpec, config: OffPolicyConfig, paths: RunPaths, progress: bool
+) -> EncoderArtifact | None:
+    """The run's pretrained encoder (cached or trained now), recorded in ``encoder.json``."""
+    if config.pretrained_encoder is None:
+        return None
+    from sumo_rl_drive.experiments.encoders import pretrained_encoder
+
+    log = print if progress else None
+    artifact = pretrained_encoder(
+        spec.hyperparameter_task, config.pretrained_encoder, spec.seed, log
+    )
+    _write_json(paths.root / "encoder.json", {**artifact.meta, "file": str(artifact.path)})
+    return artifact
+
+
 def _train(
     spec: RunSpec,
     config: OffPolicyConfig,
@@ -454,9 +478,11 @@ def _train(
 
     try:
         if state is None:
+            encoder = _pretrained_encoder(spec, config, paths, progress)
             model = build_model(
                 spec.algo, config, env, spec.seed, device=spec.device,
-                tensorboard_log=str(paths.tensorboard),
+                tensorboard_log=str(paths.tensorboard), task=spec.hyperparameter_task,
+                encoder=encoder,
             )  # fmt: skip
         else:
             if config.normalize_observations:
@@ -471,6 +497,7 @@ def _train(
             buffer = paths.checkpoint_buffer(state.env_steps)
             if buffer.exists():
                 model.replay_buffer = load_buffer(buffer)
+            attach_encoder(model)  # a buffer of encoded images encodes with the policy's encoder
             model._last_obs = None  # the env starts afresh
             model.set_random_seed(spec.seed + state.env_steps)
         recorder = RunRecorder(

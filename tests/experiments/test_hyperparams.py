@@ -104,10 +104,10 @@ def _write(root: Path, text: str, task: str = "CruiseControl-v0", algo: str = "d
 
 def test_generator_reproduces_the_committed_files() -> None:
     expected = _generator().render_all()
-    assert len(expected) == 88
+    assert len(expected) == 2 * 88  # the thesis configuration and the CPU profile (cpu/)
     committed = {
         p.relative_to(train_dir()): p.read_text()
-        for p in train_dir().glob("*/*.yaml")
+        for p in [*train_dir().glob("*/*.yaml"), *train_dir().glob("cpu/*/*.yaml")]
         if p.parent.name in ENVS  # train/studies/ holds study files
     }
     assert set(committed) == set(expected)
