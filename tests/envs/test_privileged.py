@@ -88,6 +88,7 @@ def test_every_task_has_a_size_and_the_registry_is_complete() -> None:
         assert math.isfinite(f.low) and math.isfinite(f.high) and f.low < f.high and f.unit
 
 
+@pytest.mark.filterwarnings("error::UserWarning")  # bounded: no checker warning either
 @pytest.mark.parametrize("task", PIXEL_TASKS)
 def test_checkers_pass_with_the_privileged_observation(task: str, closing: list[Any]) -> None:
     env = _make(task, observation="privileged")
