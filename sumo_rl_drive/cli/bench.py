@@ -1,8 +1,8 @@
 """``sumo-rl-drive bench``: the benchmarks (speed against a baseline measured in the same run).
 
 ``sumo-rl-drive bench BENCHMARK [options]`` runs one benchmark of :data:`BENCHMARKS` (sim,
-envs, vec, isolation, soak, multiagent, render, training); ``--json PATH`` writes its rows in
-the envelope every benchmark shares (:class:`sumo_rl_drive.bench.common.Report`).
+envs, vec, isolation, soak, multiagent, render, training, profiles); ``--json PATH`` writes its
+rows in the envelope every benchmark shares (:class:`sumo_rl_drive.bench.common.Report`).
 ``sumo-rl-drive bench`` alone does what it always did: the envs with the peer comparison, the
 simulation layer and the renderer. The old flags that ran a benchmark instead (``--soak``,
 ``--vec``, ``--isolation``, ``--multiagent``) and their prefixed options are aliases
@@ -314,6 +314,68 @@ def _training(s: Settings, report: Report) -> int:
     title = f"training throughput on {s['env']} ({s['steps']:,} steps each, learning included)"
     console.print(table(title, training.RATE_COLUMNS, rows))
     report.add("training", rows)
+    return 0
+
+
+def _profiles_check(s: Settings) -> Settings:
+    from sumo_rl_drive.algos import ALGORITHMS
+    from sumo_rl_drive.bench.profiles import PIXEL_TASKS
+    from sumo_rl_drive.experiments.hyperparams import PROFILES
+
+    s = {**s, "tasks": list(s["tasks"] or PIXEL_TASKS), "algos": list(s["algos"] or ALGORITHMS)}
+    check_tasks(s["tasks"])
+    unknown = [name for name in s["algos"] if name not in ALGORITHMS]
+    if unknown:
+        known = ", ".join(ALGORITHMS)
+        raise ConfigError(f"unknown algorithm(s) {', '.join(unknown)}; known: {known}")
+    bad = [p for p in s["profiles"] if p not in PROFILES]
+    if bad:
+        raise ConfigError(f"unknown profile(s) {', '.join(bad)}; known: {', '.join(PROFILES)}")
+    if s["updates"] < 1:
+        raise ConfigError(f"bench profiles --updates: at least 1, got {s['updates']}")
+    if s["levers"]:  # one (task, algorithm): the first task, SAC unless the algorithms omit it
+        s = {
+            **s,
+            "tasks": s["tasks"][:1],
+            "algos": ["sac" if "sac" in s["algos"] else s["algos"][0]],
+        }
+    return s
+
+
+@_benchmark(
+    "profiles", "cost of a training step of the thesis and CPU profiles (pixel tasks)",
+    (_tasks(None, "tasks (default: the six pixel tasks)"),
+     _o("--algos", nargs="+", default=None, metavar="ALGO", help="(default: all)"),
+     _o("--profiles", nargs="+", default=["thesis", "cpu"], metavar="PROFILE"),
+     _o("--updates", type=int, default=10, help="timed gradient updates per measurement"),
+     _o("--threads", type=int, default=1, help="torch intra-op threads"),
+     _o("--levers", action="store_true",
+        help="instead: every lever of docs/algorithms/pixels-on-cpu.md on the first task and "
+        "algorithm (default LaneKeepingPixels-v0, sac)")),
+    _profiles_check,
+)  # fmt: skip
+def _profiles(s: Settings, report: Report) -> int:
+    from sumo_rl_drive.bench import profiles
+
+    if s["levers"]:
+        task, algo = s["tasks"][0], s["algos"][0]
+        levers = profiles.bench_levers(
+            task, algo, updates=s["updates"],
+            progress=lambda r: console.print(f"{r.lever}: {r.ms_per_sim_step:,.1f} ms/sim step"),
+        )  # fmt: skip
+        title = f"levers on {task}, {algo} (cost per simulation step of training)"
+        console.print(table(title, profiles.LEVER_COLUMNS, levers))
+        report.add("levers", levers)
+        return 0
+    rows = profiles.bench_profiles(
+        s["tasks"], s["algos"], s["profiles"], updates=s["updates"], threads=s["threads"],
+        progress=lambda r: console.print(
+            f"{r.task} {r.algo} {r.profile}: {r.steps_per_s:,.1f} steps/s"
+        ),
+    )  # fmt: skip
+    title = f"a training step per profile ({s['threads']} torch thread(s), no evaluations)"
+    console.print(table(title, profiles.PROFILE_COLUMNS, rows))
+    report.add("profiles", rows)
     return 0
 
 

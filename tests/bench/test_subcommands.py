@@ -16,7 +16,7 @@ from sumo_rl_drive.cli.bench import ALIASES, BENCHMARKS, DEFAULT, Call, dests, r
 from sumo_rl_drive.envs import ENVS
 from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
 
-NAMES = ["sim", "envs", "vec", "isolation", "soak", "multiagent", "render", "training"]
+NAMES = ["sim", "envs", "vec", "isolation", "soak", "multiagent", "render", "training", "profiles"]
 
 
 def _call(argv: Sequence[str]) -> Call:
