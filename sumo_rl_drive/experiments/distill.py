@@ -302,7 +302,14 @@ class RunTeacher:
                 f"teacher {self.folder} trained on the privileged observation: not supported "
                 f"(the {self.task} env has no privileged_observation())"
             )
-        return privileged()
+        vector = privileged()
+        wanted = self.policy.model.observation_space.shape
+        if np.shape(vector) != wanted:
+            raise DistillError(
+                f"teacher {self.folder} acts on privileged vectors of shape {wanted}, the "
+                f"{env.unwrapped.config.name} env gives {np.shape(vector)}: not supported"
+            )
+        return vector
 
     def act(self, env: Any, obs: Any) -> np.ndarray:
         action = self._act(self._observe(env, obs))

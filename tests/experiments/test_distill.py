@@ -263,3 +263,36 @@ def test_cli_distils_with_the_baseline(tmp_path: Path, capsys: Any) -> None:
     for path in (paths.config, paths.evaluations, paths.model, paths.result, paths.state):
         assert path.is_file(), path
     assert len(read_csv(distill_path(paths))) == 1
+
+
+def test_a_privileged_teacher_acts_on_the_privileged_observation(tmp_path: Path) -> None:
+    import yaml
+
+    from sumo_rl_drive.experiments.runfiles import run_dir
+
+    folder = run_dir(tmp_path, TASK, "sac", 0)
+    folder.mkdir(parents=True)
+    trained_on = gym.make(env_id(TASK), observation="privileged")
+    try:
+        from stable_baselines3 import SAC
+
+        model = SAC("MlpPolicy", trained_on, seed=0, buffer_size=100)
+        model.save(folder / "model.zip")
+    finally:
+        trained_on.close()
+    settings = {"run": {"task": TASK, "algo": "sac", "observation": "privileged"},
+                "hyperparameters": {"action_type": "continuous"}}  # fmt: skip
+    (folder / "config.yaml").write_text(yaml.safe_dump(settings))
+    teacher = make_teacher(str(folder), TASK)
+    assert teacher.identity()["observation"] == "privileged"
+    env = gym.make(env_id(TASK))
+    inner: Any = env.unwrapped
+    try:
+        obs, _ = env.reset(seed=2)
+        for _ in range(10):
+            want = model.predict(inner.privileged_observation(), deterministic=True)[0]
+            got = teacher.act(env, obs)
+            np.testing.assert_allclose(got, want, rtol=1e-6)
+            obs, *_ = env.step(got)
+    finally:
+        env.close()
