@@ -49,6 +49,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
         keep_checkpoints=args.keep_checkpoints,
         sim_isolation=args.sim_isolation,
         agents=args.agents,
+        observation=args.observation,
     )
     spec.hyperparameters()  # a bad file or override is refused before anything is printed
     console.print(
@@ -144,7 +145,13 @@ def add_parser(sub: Any) -> None:
         help="keep every checkpoint model, or the latest only (all are evaluated)",
     )  # fmt: skip
     tr.add_argument(
-        "--hyperparameters", metavar="PROFILE|DIR",
+        "--observation", choices=("default", "privileged"), default="default",
+        help="the task's own observation, or its privileged vector (what a pixel task's image "
+        "shows, as numbers: RL at vector cost, e.g. a teacher for a pixel student)",
+    )  # fmt: skip
+    tr.add_argument(
+        "--hyperparameters",
+        metavar="PROFILE|DIR",
         help="hyperparameter files: a profile (thesis, the default; cpu: pixel tasks on a frozen "
         "pretrained encoder, docs/algorithms/pixels-on-cpu.md) or a folder",
     )

@@ -32,6 +32,13 @@ class RunPolicy:
     model: OffPolicyAlgorithm
     normalizer: Any | None
     """The observation statistics (``VecNormalize``) of a run that normalises observations."""
+    observation: str = "default"
+    """What the policy observes: the task's own observation or ``"privileged"`` (the env's
+    ``observation=`` argument; :meth:`env_kwargs`)."""
+
+    def env_kwargs(self) -> dict[str, Any]:
+        """The arguments of ``gym.make`` beside the action type that the policy's env needs."""
+        return {} if self.observation == "default" else {"observation": self.observation}
 
     def act_fn(self) -> Callable[[Any], Any]:
         """``act(obs) -> action`` for one env of the task with :attr:`action_type`."""
@@ -101,6 +108,7 @@ def load_run_policy(
         env_steps=int(model.num_timesteps),
         model=model,
         normalizer=normalizer,
+        observation=run.get("observation", "default"),
     )
 
 

@@ -10,8 +10,8 @@ moment.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -51,10 +51,14 @@ class Driver:
     """``"continuous"`` or ``"discrete"`` (relative control): the env variant it acts on."""
     start: Callable[[gym.Env[Any, Any]], Callable[[Any], Any]]
     """Called after each reset with the env: gives ``act(obs) -> action`` for that episode."""
+    env_kwargs: Mapping[str, Any] = field(default_factory=dict)
+    """Other arguments of the env it acts in (a privileged policy: ``observation``)."""
 
     def make_env(self, **kwargs: Any) -> gym.Env[Any, Any]:
         """The task's env with this driver's action type (``kwargs`` go to ``gym.make``)."""
-        return gym.make(env_id(self.task), action_type=self.action_type, **kwargs)
+        return gym.make(
+            env_id(self.task), action_type=self.action_type, **{**self.env_kwargs, **kwargs}
+        )
 
 
 def check_task(task: str) -> str:
@@ -94,7 +98,7 @@ def run_driver(folder: str | os.PathLike[str], step: int | None = None) -> Drive
     name = check_task(policy.task)
     act = policy.act_fn()
     label = f"{policy.algo}, {policy.env_steps:,} steps trained"
-    return Driver(name, label, policy.action_type, lambda env: act)
+    return Driver(name, label, policy.action_type, lambda env: act, policy.env_kwargs())
 
 
 def _as_driver(source: str | Driver) -> Driver:

@@ -47,6 +47,7 @@ from sumo_rl_drive.experiments.hyperparams import (
     ALGORITHM_SPECS,
     HyperparameterError,
     OffPolicyConfig,
+    _merge,
     build_model,
     hyperparameter_path,
     resolve_hyperparameters,
@@ -78,6 +79,18 @@ DEFAULT_EVAL_EPISODES = 5
 Device = Literal["auto", "cpu", "cuda"]
 KeepCheckpoints = Literal["all", "last"]
 """Which checkpoint models a run keeps: every one, or the latest only."""
+
+
+PRIVILEGED_OVERRIDES: dict[str, Any] = {
+    "policy": "MlpPolicy",
+    "policy_kwargs": {"features_extractor_class": None, "features_extractor_kwargs": None},
+    "pretrained_encoder": None,
+    "augmentation": "none",
+    "buffer_size": 1_000_000,
+}
+"""What a pixel task's hyperparameter file becomes for a run on its privileged vector
+(``observation="privileged"``): the same algorithm settings and hidden layers on a plain MLP
+policy, SB3's default replay size (a transition is < 1 kB)."""
 
 
 class RunError(SumoRlDriveError, RuntimeError):
@@ -134,6 +147,16 @@ class RunSpec(BaseModel):
         ),
     )
 
+    observation: Literal["default", "privileged"] = Field(
+        default="default",
+        description=(
+            "what the agent observes: the task's own observation, or its privileged vector "
+            "(the env's observation='privileged': what the image of a pixel task shows, as "
+            "numbers); a privileged run of a pixel task learns with an MLP policy on it "
+            "(PRIVILEGED_OVERRIDES applied to the task's file)"
+        ),
+    )
+
     agents: PositiveInt | None = Field(
         default=None,
         description=(
@@ -159,6 +182,8 @@ class RunSpec(BaseModel):
                 raise ValueError("a multi-agent task trains in one env (its cars are the slots)")
         elif self.agents is not None:
             raise ValueError(f"{self.task} is a single-agent task: it takes no number of cars")
+        if self.agents is not None and self.observation != "default":
+            raise ValueError("a multi-agent task has no privileged observation")
         return self
 
     @property
@@ -175,9 +200,17 @@ class RunSpec(BaseModel):
         return value
 
     def hyperparameters(self) -> OffPolicyConfig:
-        """The file's hyperparameters with the overrides applied (validated)."""
+        """The file's hyperparameters with the overrides applied (validated); a privileged
+        run of a pixel task's file also gets :data:`PRIVILEGED_OVERRIDES` first."""
+        overrides = self.overrides
+        if self.observation == "privileged":
+            config = resolve_hyperparameters(
+                self.hyperparameter_task, self.algo, None, self.hyperparameter_root
+            )
+            if config.policy != "MlpPolicy":
+                overrides = _merge(PRIVILEGED_OVERRIDES, overrides)
         return resolve_hyperparameters(
-            self.hyperparameter_task, self.algo, self.overrides, self.hyperparameter_root
+            self.hyperparameter_task, self.algo, overrides, self.hyperparameter_root
         )
 
     def folder(self, out: str | os.PathLike[str]) -> Path:
@@ -235,8 +268,6 @@ def parse_override(text: str) -> dict[str, Any]:
 
 def parse_overrides(texts: Sequence[str]) -> dict[str, Any]:
     """Several ``key=value`` overrides merged into one dict (later ones win)."""
-    from sumo_rl_drive.experiments.hyperparams import _merge
-
     merged: dict[str, Any] = {}
     for text in texts:
         merged = _merge(merged, parse_override(text))
@@ -244,18 +275,28 @@ def parse_overrides(texts: Sequence[str]) -> dict[str, Any]:
 
 
 def _make_env_fn(
-    task: str, action_type: str, sim_isolation: Isolation = "auto"
+    task: str, action_type: str, sim_isolation: Isolation = "auto", **kwargs: Any
 ) -> Callable[[], gym.Env[Any, Any]]:
     def make() -> gym.Env[Any, Any]:
         from stable_baselines3.common.monitor import Monitor
 
-        return Monitor(gym.make(env_id(task), action_type=action_type, sim_isolation=sim_isolation))
+        env = gym.make(env_id(task), action_type=action_type, sim_isolation=sim_isolation, **kwargs)
+        return Monitor(env)
 
     return make
 
 
+def env_kwargs(observation: str) -> dict[str, Any]:
+    """The env arguments of a run's ``observation`` (none for the default)."""
+    return {} if observation == "default" else {"observation": observation}
+
+
 def make_train_env(
-    task: str, action_type: str, n_envs: int, sim_isolation: Isolation = "auto"
+    task: str,
+    action_type: str,
+    n_envs: int,
+    sim_isolation: Isolation = "auto",
+    observation: str = "default",
 ) -> Any:
     """The training VecEnv: one env in this process, or ``n_envs`` made by
     :func:`~sumo_rl_drive.vector.batched.make_vec_env` (a block of envs in this process and
@@ -266,9 +307,12 @@ def make_train_env(
 
     from sumo_rl_drive.vector.batched import make_vec_env
 
+    kwargs = env_kwargs(observation)
     if n_envs == 1:
-        return DummyVecEnv([_make_env_fn(task, action_type, sim_isolation)])
-    return make_vec_env(task, n_envs, action_type=action_type, sim_isolation=sim_isolation)
+        return DummyVecEnv([_make_env_fn(task, action_type, sim_isolation, **kwargs)])
+    return make_vec_env(
+        task, n_envs, action_type=action_type, sim_isolation=sim_isolation, **kwargs
+    )
 
 
 def _check_device(device: str) -> None:
@@ -470,8 +514,12 @@ def _train(
 
         env, eval_env, evaluate = ma.train_and_eval_envs(spec, config.action_type, seeds)
     else:
-        env = make_train_env(spec.task, config.action_type, spec.n_envs, spec.sim_isolation)
-        eval_env = make_eval_env(spec.task, config.action_type, in_worker=None)
+        env = make_train_env(
+            spec.task, config.action_type, spec.n_envs, spec.sim_isolation, spec.observation
+        )
+        eval_env = make_eval_env(
+            spec.task, config.action_type, in_worker=None, **env_kwargs(spec.observation)
+        )
 
         def evaluate(m: Any) -> EvalResult:
             return evaluate_model(m, spec.task, seeds, env=eval_env)
@@ -541,10 +589,12 @@ __all__ = [
     "DEFAULT_EVAL_EVERY",
     "DEFAULT_STEPS",
     "DEFAULT_TASK",
+    "PRIVILEGED_OVERRIDES",
     "KeepCheckpoints",
     "RunError",
     "RunResult",
     "RunSpec",
+    "env_kwargs",
     "make_train_env",
     "parse_override",
     "parse_overrides",
