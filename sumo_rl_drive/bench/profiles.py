@@ -12,7 +12,10 @@ learner's and the env's alike, both in this process):
 - ``update_ms``: ``model.train`` over mini-batches of real transitions [ms per update].
 
 ``steps_per_s = 1000 / (env_ms + act_ms + update_ms * updates_per_step)``: the training
-throughput that the parts give, without evaluations. A CPU-profile model is timed with an
+throughput that the parts give, without evaluations. Times are this process's CPU time
+(``time.process_time``, all its threads), so that other work on a shared machine does not
+inflate them; the lever "2 torch threads" is timed on the wall clock, since two threads save
+wall time, not CPU time. A CPU-profile model is timed with an
 encoder of random weights: the cost of a forward pass does not depend on the weights, and the
 encoder's pretraining is a one-off, cached cost (its time is in each run's ``encoder.json``).
 """
@@ -107,6 +110,7 @@ def measure(
     threads: int = 1,
     precision: str = "float32",
     seed: int = 0,
+    clock: str = "cpu",
 ) -> Cost:
     """Time the parts of a training step of ``algo`` on ``task`` under ``profile``.
 
@@ -120,7 +124,9 @@ def measure(
         threads: torch intra-op threads while timing.
         precision: ``"float32"`` or ``"bfloat16"`` (autocast of the updates).
         seed: seed of the model and the env.
+        clock: ``"cpu"`` (this process's CPU time) or ``"wall"``.
     """
+    now = time.process_time if clock == "cpu" else time.perf_counter
     over = dict(overrides or {})
     batch = int(over.get("batch_size", load_hyperparameters(task, algo, profile).batch_size))
     over |= {"buffer_size": fill + 10, "learning_starts": fill + 1}
@@ -132,24 +138,24 @@ def measure(
         env = model.get_env()
         assert env is not None
         try:
-            start = time.perf_counter()
+            start = now()
             model.learn(fill)
-            env_ms = (time.perf_counter() - start) / fill * 1000
+            env_ms = (now() - start) / fill * 1000
             obs: Any = env.reset()
             model.predict(obs, deterministic=False)
-            start = time.perf_counter()
+            start = now()
             for _ in range(20):
                 model.predict(obs, deterministic=False)
-            act_ms = (time.perf_counter() - start) / 20 * 1000
+            act_ms = (now() - start) / 20 * 1000
             batch = min(batch, fill)
             context: Callable[[], Any] = (
                 (lambda: train_precision("bfloat16")) if precision == "bfloat16" else nullcontext
             )
             with context():
                 model.train(gradient_steps=1, batch_size=batch)
-                start = time.perf_counter()
+                start = now()
                 model.train(gradient_steps=updates, batch_size=batch)
-                update_ms = (time.perf_counter() - start) / updates * 1000
+                update_ms = (now() - start) / updates * 1000
         finally:
             env.close()
     gradient_steps = model.gradient_steps if model.gradient_steps > 0 else 1
@@ -226,14 +232,14 @@ LEVERS: dict[str, dict[str, Any]] = {
     "random-shift augmentation": {"overrides": {"augmentation": "random_shift"}},
     "action repeat 2": {"repeat": 2},
     "bf16 autocast": {"precision": "bfloat16"},
-    "2 torch threads": {"threads": 2},
+    "2 torch threads": {"threads": 2, "clock": "wall"},
     "batch 64 + 1 update per 2 steps + repeat 2 + bf16": {
         "overrides": {"batch_size": 64, "train_freq": 2},
         "repeat": 2,
         "precision": "bfloat16",
     },
     "frozen pretrained encoder (CPU profile)": {"profile": "cpu"},
-    "CPU profile + 2 torch threads": {"profile": "cpu", "threads": 2},
+    "CPU profile + 2 torch threads": {"profile": "cpu", "threads": 2, "clock": "wall"},
 }
 """The levers of docs/algorithms/pixels-on-cpu.md, alone and combined, as :func:`measure`
 settings (``repeat``: action repeat, which divides the agent's costs by the steps an action is
