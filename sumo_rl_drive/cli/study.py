@@ -15,23 +15,30 @@ def _cmd_study(args: argparse.Namespace) -> int:
     import shlex
 
     from sumo_rl_drive.experiments.local_runner import live_summary, run_local
-    from sumo_rl_drive.experiments.study import is_finished, load_study, study_dir, train_command
+    from sumo_rl_drive.experiments.study import arm_dir, load_study, study_dir
 
     spec = load_study(args.spec)
-    runs = spec.runs()
+    runs = spec.all_runs(args.out)
     if args.workers is not None and args.workers < 1:
         raise ConfigError(f"--workers must be at least 1, got {args.workers}")
     if args.dry_run:
         for run in runs:
-            mark = "# finished, skipped: " if is_finished(run, args.out) else ""
-            line = mark + shlex.join(train_command(run, args.out))
+            mark = "# finished, skipped: " if run.finished() else ""
+            line = mark + shlex.join(run.command())
             console.print(line, markup=False, highlight=False, soft_wrap=True)
         return 0
     where = "this machine" if args.ray is None else f"Ray ({args.ray or 'local'})"
+    arms = ""
+    if spec.arms:
+        grid = sum(run.arm is None for run in runs)
+        names = ", ".join(arm.name for arm in spec.arms)
+        arms = f" ({grid} in the grid, {len(runs) - grid} in the arms {names})"
     console.print(
-        f"study {spec.name}: {len(runs)} runs on {where}; run folders in "
+        f"study {spec.name}: {len(runs)} runs{arms} on {where}; run folders in "
         f"{Path(args.out).absolute()}"
-    )
+        + (f" (the arms' in {Path(args.out).absolute() / 'arms'})" if spec.arms else ""),
+        markup=False, highlight=False, soft_wrap=True,
+    )  # fmt: skip
     try:
         with live_summary(console, spec.name) as on_event:
             if args.ray is None:
@@ -53,6 +60,13 @@ def _cmd_study(args: argparse.Namespace) -> int:
         f"study {spec.name}: {len(report.of('finished'))} finished, "
         f"{len(report.of('skipped'))} skipped, {len(failed)} failed"
     )
+    for arm in spec.arms:
+        mine = [o for o in report.outcomes if o.arm == arm.name]
+        states = ", ".join(
+            f"{sum(o.status == state for o in mine)} {state}"
+            for state in ("finished", "skipped", "failed")
+        )
+        console.print(f"  arm {arm.name} ({arm_dir(args.out, arm.name)}): {states}")
     for o in failed:
         line = f"  failed: {o.label}: log {o.log}" + (f": {o.error}" if o.error else "")
         console.print(line, markup=False, highlight=False, soft_wrap=True)

@@ -1,12 +1,14 @@
 """A study's runs as subprocesses of this machine, ``workers`` at a time (``--workers K``).
 
 :func:`run_local` starts one ``sumo-rl-drive train ... --resume`` process per unfinished run
-(:func:`~sumo_rl_drive.experiments.study.train_command`), at most ``workers`` at once, each
-writing its output to its own log (:func:`~sumo_rl_drive.experiments.study.log_path`, appended
-to on every start). A run whose folder already holds ``result.json`` is skipped without a
-process; a run that fails is reported with its exit code, log and the log's last line, and the
-others go on. On Linux every run's process gets SIGTERM when the runner dies, so a study killed
-and started again never has two processes training the same run folder.
+(:meth:`~sumo_rl_drive.experiments.study.StudyRun.command`): the main grid's, then the arms'
+(:meth:`~sumo_rl_drive.experiments.study.StudySpec.all_runs`, into ``<out>/arms/<arm>/``), at
+most ``workers`` at once from one queue, each writing its output to its own log next to its
+folder (:func:`~sumo_rl_drive.experiments.study.log_path`, appended to on every start). A run
+whose folder already holds ``result.json`` is skipped without a process; a run that fails is
+reported with its exit code, log and the log's last line, and the others go on. On Linux every
+run's process gets SIGTERM when the runner dies, so a study killed and started again never has
+two processes training the same run folder.
 
 :class:`StudyReport` is what a study run returns (also from the Ray runner).
 """
@@ -29,16 +31,7 @@ from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import IO, Any, Literal, NamedTuple
 
-from sumo_rl_drive.experiments.run import RunSpec
-from sumo_rl_drive.experiments.runfiles import run_dir
-from sumo_rl_drive.experiments.study import (
-    StudyError,
-    StudySpec,
-    is_finished,
-    log_path,
-    run_label,
-    train_command,
-)
+from sumo_rl_drive.experiments.study import StudyError, StudyRun, StudySpec
 
 RunStatus = Literal["finished", "skipped", "failed"]
 """``finished``: trained (or resumed) to its end now; ``skipped``: already finished before the
@@ -62,11 +55,14 @@ class RunOutcome:
     """Processes started for it in this study run (more than 1: Ray retried it)."""
     error: str = ""
     """A failed run's reason: the last line of its log."""
+    arm: str | None = None
+    """The study's arm it belongs to (none: the main grid)."""
 
 
 @dataclasses.dataclass(frozen=True)
 class StudyReport:
-    """The outcomes of a study's runs, in the order of :meth:`StudySpec.runs`."""
+    """The outcomes of a study's runs, in the order of :meth:`StudySpec.all_runs` (the main
+    grid's, then each arm's)."""
 
     name: str
     outcomes: tuple[RunOutcome, ...]
@@ -155,37 +151,36 @@ def die_with_parent() -> Callable[[], None] | None:
 
 
 def outcome_of(
-    run: RunSpec, out: Path, returncode: int | None, wall_s: float, attempts: int = 1
+    run: StudyRun, returncode: int | None, wall_s: float, attempts: int = 1
 ) -> RunOutcome:
     """A run's outcome after its process ended with ``returncode`` (none: failed, status not
     known here)."""
-    folder = run_dir(out, run.task, run.algo, run.seed)
-    log = log_path(run, out)
-    if returncode == 0 and is_finished(run, out):
-        return RunOutcome(run_label(run), "finished", folder, log, 0, wall_s, attempts)
+    folder, log = run.folder, run.log
+    if returncode == 0 and run.finished():
+        return RunOutcome(run.label, "finished", folder, log, 0, wall_s, attempts, arm=run.arm)
     error = last_line(log) if returncode != 0 else "exited without writing result.json"
-    return RunOutcome(run_label(run), "failed", folder, log, returncode, wall_s, attempts, error)
+    return RunOutcome(
+        run.label, "failed", folder, log, returncode, wall_s, attempts, error, run.arm
+    )
 
 
-def skipped(run: RunSpec, out: Path) -> RunOutcome:
-    folder = run_dir(out, run.task, run.algo, run.seed)
-    return RunOutcome(run_label(run), "skipped", folder, log_path(run, out))
+def skipped(run: StudyRun) -> RunOutcome:
+    """The outcome of a run finished before the study started."""
+    return RunOutcome(run.label, "skipped", run.folder, run.log, arm=run.arm)
 
 
 @dataclasses.dataclass
 class _Process:
-    run: RunSpec
+    run: StudyRun
     popen: subprocess.Popen[bytes]
     log: IO[str]
     started: float
 
 
-def _start(
-    spec: StudySpec, run: RunSpec, out: Path, preexec: Callable[[], None] | None
-) -> _Process:
-    log = log_path(run, out)
+def _start(spec: StudySpec, run: StudyRun, preexec: Callable[[], None] | None) -> _Process:
+    log = run.log
     log.parent.mkdir(parents=True, exist_ok=True)
-    command = train_command(run, out)
+    command = run.command()
     handle = log.open("a")
     handle.write(log_header(spec.name, command))
     handle.flush()
@@ -226,7 +221,8 @@ def run_local(
     on_event: EventSink | None = None,
     poll_s: float = 0.2,
 ) -> StudyReport:
-    """Train the study's unfinished runs, ``workers`` processes at a time.
+    """Train the study's unfinished runs, the main grid's then the arms', ``workers``
+    processes at a time.
 
     Interrupted (Ctrl-C, or SIGTERM when called from the main thread), it stops its processes
     (each resumes from its last checkpoint when the study is started again) and re-raises.
@@ -238,12 +234,12 @@ def run_local(
         raise StudyError(f"--workers must be at least 1, got {workers}")
     root = Path(out).absolute()
     note: EventSink = on_event or (lambda _line, _counts: None)
-    runs = spec.runs()
+    runs = spec.all_runs(root)
     outcomes: dict[str, RunOutcome] = {}
-    queue: deque[RunSpec] = deque()
+    queue: deque[StudyRun] = deque()
     for run in runs:
-        if is_finished(run, root):
-            outcomes[run_label(run)] = skipped(run, root)
+        if run.finished():
+            outcomes[run.label] = skipped(run)
         else:
             queue.append(run)
     running: list[_Process] = []
@@ -260,15 +256,15 @@ def run_local(
     try:
         while queue or running:
             while queue and len(running) < workers:
-                proc = _start(spec, queue.popleft(), root, preexec)
+                proc = _start(spec, queue.popleft(), preexec)
                 running.append(proc)
-                note(f"started {run_label(proc.run)} (log {log_path(proc.run, root)})", counts())
+                note(f"started {proc.run.label} (log {proc.run.log})", counts())
             time.sleep(poll_s)
             for proc in [p for p in running if p.popen.poll() is not None]:
                 running.remove(proc)
                 proc.log.close()
                 wall = time.monotonic() - proc.started
-                outcome = outcome_of(proc.run, root, proc.popen.returncode, wall)
+                outcome = outcome_of(proc.run, proc.popen.returncode, wall)
                 outcomes[outcome.label] = outcome
                 if outcome.status == "failed":
                     line = f"FAILED {outcome.label} (exit {outcome.returncode}, log {outcome.log})"
@@ -281,7 +277,7 @@ def run_local(
     finally:
         if main_thread:
             signal.signal(signal.SIGTERM, previous)
-    return StudyReport(spec.name, tuple(outcomes[run_label(r)] for r in runs))
+    return StudyReport(spec.name, tuple(outcomes[r.label] for r in runs))
 
 
 @contextlib.contextmanager

@@ -1,8 +1,9 @@
 """A study's runs as Ray Tune trials (``sumo-rl-drive study SPEC --ray [ADDRESS]``).
 
-Each unfinished run is one trial whose function starts the same ``sumo-rl-drive train ...
---resume`` process as the local runner (libsumo runs one simulation per process, so a trial
-never imports SUMO itself) and appends its output to the run's log. A trial asks for the
+Each unfinished run (the main grid's and the arms', into ``<out>/arms/<arm>/``) is one trial
+whose function starts the same ``sumo-rl-drive train ... --resume`` process as the local
+runner (libsumo runs one simulation per process, so a trial never imports SUMO itself) and
+appends its output to the run's log. A trial asks for the
 study's ``resources`` (``cpus``, ``gpus``); a failed trial is started again up to
 ``max_failures`` times, and, as its command resumes, it continues from the run's last
 checkpoint. Runs already finished (``result.json``) are skipped without a trial.
@@ -39,17 +40,9 @@ from sumo_rl_drive.experiments.local_runner import (
     process_env,
     skipped,
 )
-from sumo_rl_drive.experiments.run import RunError, RunSpec
-from sumo_rl_drive.experiments.runfiles import RunPaths, run_dir
-from sumo_rl_drive.experiments.study import (
-    StudyError,
-    StudySpec,
-    is_finished,
-    log_path,
-    run_label,
-    study_dir,
-    train_args,
-)
+from sumo_rl_drive.experiments.run import RunError
+from sumo_rl_drive.experiments.runfiles import RunPaths
+from sumo_rl_drive.experiments.study import StudyError, StudyRun, StudySpec, study_dir
 
 SCALE_HINT = "pip install 'sumo-rl-drive[scale]'"
 
@@ -110,13 +103,13 @@ def trial(config: dict[str, Any]) -> None:
     )
 
 
-def _trial_config(spec: StudySpec, run: RunSpec, out: Path) -> dict[str, Any]:
+def _trial_config(spec: StudySpec, run: StudyRun, out: Path) -> dict[str, Any]:
     return {
         "study": spec.name,
-        "label": run_label(run),
-        "args": train_args(run, out),
-        "log": str(log_path(run, out)),
-        "result": str(RunPaths(run_dir(out, run.task, run.algo, run.seed)).result),
+        "label": run.label,
+        "args": run.args(),
+        "log": str(run.log),
+        "result": str(RunPaths(run.folder).result),
         "cwd": str(out),
         "threads": spec.resources.cpus,
     }
@@ -154,10 +147,10 @@ def run_ray(
         raise StudyError(f"--max-failures must be 0 or more, got {max_failures}")
     root = Path(out).absolute()
     note: EventSink = on_event or (lambda _line, _counts: None)
-    runs = spec.runs()
-    outcomes = {run_label(r): skipped(r, root) for r in runs if is_finished(r, root)}
-    pending = [r for r in runs if run_label(r) not in outcomes]
-    by_label = {run_label(r): r for r in pending}
+    runs = spec.all_runs(root)
+    outcomes = {r.label: skipped(r) for r in runs if r.finished()}
+    pending = [r for r in runs if r.label not in outcomes]
+    by_label = {r.label: r for r in pending}
     state = {"running": 0, "failed": 0, "done": len(outcomes)}
     attempts: dict[str, int] = {}
 
@@ -167,7 +160,7 @@ def run_ray(
     if outcomes:
         note(f"{len(outcomes)} of {len(runs)} runs already finished, skipped", counts())
     if not pending:
-        return StudyReport(spec.name, tuple(outcomes[run_label(r)] for r in runs))
+        return StudyReport(spec.name, tuple(outcomes[r.label] for r in runs))
     cpus = spec.resources.cpus
     if address is None:
         num_cpus = workers * cpus if workers else (os.cpu_count() or 1)
@@ -255,9 +248,9 @@ def run_ray(
         label = result.config["run"]["label"]
         wall = float((result.metrics or {}).get("time_total_s", 0.0))
         code = None if result.error is not None else 0  # a failure's status is in its log
-        outcomes[label] = outcome_of(by_label[label], root, code, wall, attempts.get(label, 1))
+        outcomes[label] = outcome_of(by_label[label], code, wall, attempts.get(label, 1))
     for label, run in by_label.items():  # a trial Ray never ran
-        outcomes.setdefault(label, outcome_of(run, root, None, 0.0, 0))
+        outcomes.setdefault(label, outcome_of(run, None, 0.0, 0))
     return StudyReport(spec.name, tuple(_in_order(outcomes, runs)))
 
 
@@ -265,8 +258,8 @@ def _trial_name(trial: Any) -> str:
     return str(trial.config["run"]["label"]).replace("/", "_")
 
 
-def _in_order(outcomes: dict[str, RunOutcome], runs: tuple[RunSpec, ...]) -> list[RunOutcome]:
-    return [outcomes[run_label(r)] for r in runs]
+def _in_order(outcomes: dict[str, RunOutcome], runs: tuple[StudyRun, ...]) -> list[RunOutcome]:
+    return [outcomes[r.label] for r in runs]
 
 
 __all__ = ["SCALE_HINT", "run_ray", "trial"]

@@ -65,6 +65,9 @@ _SEED_LOG = re.compile(r"seed(\d+)\.log")
 """The log a study's runner writes next to a run folder (``seed<S>.log``): known, not a note."""
 STUDY_FOLDER = ".studies"
 """Where ``sumo-rl-drive study`` keeps its records inside RUNS_DIR: known, not a task."""
+ARMS_FOLDER = "arms"
+"""Where a study's arms keep their runs inside RUNS_DIR (``arms/<arm>/<task>/...``): known, not
+a task; each arm is reported on its own (``report RUNS_DIR/arms/<arm>``)."""
 _RUN_KEYS: dict[str, type] = {
     "task": str,
     "algo": str,
@@ -334,8 +337,8 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
     Args:
         root: the folder of all runs (``sumo-rl-drive train --out``).
         skip: folders to pass over without a note (the report's own output folder); a
-            study's records (:data:`STUDY_FOLDER`) and run logs (``seed<S>.log``) are passed
-            over too.
+            study's records (:data:`STUDY_FOLDER`), its arms (:data:`ARMS_FOLDER`) and run
+            logs (``seed<S>.log``) are passed over too.
 
     Raises:
         ReportError: ``root`` is missing or holds no run; a run folder cannot be read.
@@ -347,7 +350,7 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
     notes: list[str] = []
     runs: list[Run] = []
     for task_dir in _entries(root):
-        if task_dir.resolve() in skipped or task_dir.name == STUDY_FOLDER:
+        if task_dir.resolve() in skipped or task_dir.name in (STUDY_FOLDER, ARMS_FOLDER):
             continue
         if not task_dir.is_dir():
             notes.append(f"{task_dir}: a file where task folders are expected; skipped")
@@ -384,6 +387,7 @@ def discover_runs(root: str | Path, skip: Sequence[Path] = ()) -> RunSet:
 
 
 __all__ = [
+    "ARMS_FOLDER",
     "METRICS",
     "STUDY_FOLDER",
     "Baseline",

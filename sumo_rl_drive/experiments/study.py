@@ -7,8 +7,17 @@ simulation per process). The runs write the usual run folders ``<out>/<task>/<al
 and a log next to each, ``<out>/<task>/<algo>/seed<S>.log``; a study started again skips the
 finished runs and resumes the killed ones from their last checkpoint.
 
+A study may also have **arms** (:class:`ArmSpec`): named extra groups of runs, each with its own
+tasks, algorithms, seeds, budgets, overrides and hyperparameter files (``hyperparameters: cpu``
+or a folder), and optionally a ``teacher`` (the settings of a
+:class:`~sumo_rl_drive.experiments.distill.DistillSpec`) that makes every run of the arm a DAgger
+student. Arm ``A``'s runs go into ``<out>/arms/A/<task>/<algo>/seed<S>/``, a runs folder of its
+own. :meth:`StudySpec.runs` is the main grid's runs, :meth:`StudySpec.all_runs` every run
+(:class:`StudyRun`: its settings, folder and teacher), the grid's first.
+
 - :func:`load_study` reads and validates a file: every (task, algo) pair's hyperparameters are
-  resolved with the study's overrides, so a bad override fails before anything trains;
+  resolved with the study's (or its arm's) overrides and files, so a bad override fails before
+  anything trains;
 - :func:`train_command` is a run's command line;
 - :mod:`~sumo_rl_drive.experiments.local_runner` runs the commands with a local worker pool,
   :mod:`~sumo_rl_drive.experiments.ray_runner` as Ray Tune trials.
@@ -18,6 +27,7 @@ Every problem with a file is a :class:`StudyError` naming the file, the key and 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import sys
@@ -36,6 +46,7 @@ from pydantic import (
     ValidationError,
     ValidationInfo,
     field_validator,
+    model_validator,
 )
 
 from sumo_rl_drive.algos import ALGORITHMS
@@ -43,7 +54,9 @@ from sumo_rl_drive.common.yaml_files import read_mapping
 from sumo_rl_drive.envs import ENVS
 from sumo_rl_drive.envs.core import Isolation
 from sumo_rl_drive.errors import SumoRlDriveError
+from sumo_rl_drive.experiments.distill import BASELINE_TEACHER, DistillSpec, pixel_tasks
 from sumo_rl_drive.experiments.hyperparams import (
+    PROFILES,
     HyperparameterError,
     _merge,
     resolve_hyperparameters,
@@ -63,6 +76,9 @@ ANY = "*"
 
 STUDY_FOLDER = ".studies"
 """Folder under ``--out`` for a study's own files (the Ray runner's storage)."""
+
+ARMS_FOLDER = "arms"
+"""Folder under ``--out`` of a study's arms: arm ``A``'s runs are in ``<out>/arms/A/``."""
 
 
 class StudyError(SumoRlDriveError, ValueError):
@@ -91,14 +107,19 @@ class Resources(BaseModel):
     )
 
 
-class StudySpec(BaseModel):
-    """A study file: tasks × algorithms × seeds, their budgets and overrides (frozen)."""
+NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]*$"
+"""The names of a study and of its arms: letters, digits, '_', '.', '-' (not first)."""
+
+
+class _Grid(BaseModel):
+    """Tasks × algorithms × seeds with their budgets, overrides and hyperparameter files: the
+    part a study's main grid and each of its arms have in common (frozen)."""
 
     model_config = ConfigDict(frozen=True, extra="forbid")
 
     name: str = Field(
-        pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$",
-        description="study name (letters, digits, '_', '.', '-'); names the study's own folder",
+        pattern=NAME_PATTERN,
+        description="name (letters, digits, '_', '.', '-'); names the study's or arm's folder",
     )
     tasks: tuple[str, ...] = Field(min_length=1, description="task ids, e.g. 'LaneKeeping-v0'")
     algos: tuple[str, ...] = Field(min_length=1, description="algorithm keys, e.g. 'sac'")
@@ -125,19 +146,12 @@ class StudySpec(BaseModel):
             "applied in that order (the more specific wins)"
         ),
     )
-    resources: Resources = Field(default_factory=Resources, description="per run")
-    device: Device = Field(default="auto", description="torch device of every run")
-    baseline: bool = Field(
-        default=True,
-        description="evaluate the task's baseline controller at the end of every run",
-    )
-    keep_checkpoints: KeepCheckpoints = Field(
-        default="all",
-        description="checkpoint models each run keeps: every one, or the latest only",
-    )
-    sim_isolation: Isolation = Field(
-        default="auto",
-        description="where each run's training SUMO runs ('process': it survives a SUMO crash)",
+    hyperparameters: str | None = Field(
+        default=None,
+        description=(
+            "hyperparameter files: a profile of PROFILES ('thesis', 'cpu') or a folder holding "
+            "<task>/<algo>.yaml (none: the thesis files, train/)"
+        ),
     )
 
     @field_validator("tasks")
@@ -168,6 +182,8 @@ class StudySpec(BaseModel):
             if isinstance(item, bool) or not isinstance(item, int) or item < 1:
                 raise ValueError(f"{where}expected a positive integer, got {item!r}")
 
+        if value is None and info.field_name == "steps":
+            return value  # an arm's, with a teacher (ArmSpec); the study's: refused by its type
         if isinstance(value, Mapping):
             tasks = info.data.get("tasks", ())
             for key, item in value.items():
@@ -202,6 +218,16 @@ class StudySpec(BaseModel):
             )
         return value
 
+    @field_validator("hyperparameters")
+    @classmethod
+    def _check_profile(cls, value: str | None) -> str | None:
+        if value is None or value in PROFILES or Path(value).is_dir():
+            return value
+        raise ValueError(
+            f"{value!r} is neither a profile ({', '.join(PROFILES)}) nor a folder of "
+            "hyperparameter files"
+        )
+
     def per_task(self, field: str, task: str) -> int:
         """The value of ``steps``, ``eval_every`` or ``eval_episodes`` for ``task``."""
         value: PerTask = getattr(self, field)
@@ -221,45 +247,175 @@ class StudySpec(BaseModel):
             merged = _merge(merged, self.overrides[key])
         return merged
 
-    def runs(self) -> tuple[RunSpec, ...]:
-        """One run per (task, algo, seed), in that order (tasks outermost)."""
+    def _steps(self, task: str) -> int:
+        return self.per_task("steps", task)
+
+    def _run_specs(self, study: StudySpec) -> tuple[RunSpec, ...]:
+        """One run per (task, algo, seed), tasks outermost; ``study``: the shared settings."""
         return tuple(
             RunSpec(
                 task=task,
                 algo=algo,
                 seed=seed,
-                steps=self.per_task("steps", task),
+                steps=self._steps(task),
                 eval_every=self.per_task("eval_every", task),
                 eval_episodes=self.per_task("eval_episodes", task),
                 n_envs=self.n_envs,
                 overrides=self.overrides_for(task, algo),
-                device=self.device,
-                torch_threads=self.resources.cpus,
-                baseline=self.baseline,
-                keep_checkpoints=self.keep_checkpoints,
-                sim_isolation=self.sim_isolation,
+                device=study.device,
+                torch_threads=study.resources.cpus,
+                baseline=study.baseline,
+                keep_checkpoints=study.keep_checkpoints,
+                hyperparameter_root=self.hyperparameters,
+                sim_isolation=study.sim_isolation,
             )
             for task in self.tasks
             for algo in self.algos
             for seed in self.seeds
         )
 
-    def check_hyperparameters(self, source: str = "study") -> None:
-        """Resolve every (task, algo) pair's file with its overrides.
-
-        Raises:
-            StudyError: a pair whose file is missing or whose overrides are invalid (the first
-                few such pairs, each with the scopes that were applied and the reason).
-        """
+    def _problems(self, where: str, teacher: DistillSpec | None) -> list[str]:
         problems = []
         for task in self.tasks:
             for algo in self.algos:
                 try:
-                    resolve_hyperparameters(task, algo, self.overrides_for(task, algo))
+                    config = resolve_hyperparameters(
+                        task, algo, self.overrides_for(task, algo), self.hyperparameters
+                    )
                 except HyperparameterError as exc:
                     scopes = ", ".join(repr(s) for s in self.override_scopes(task, algo))
                     applied = f" with overrides {scopes}" if scopes else ""
-                    problems.append(f"{task}/{algo}{applied}: {exc}")
+                    problems.append(f"{where}{task}/{algo}{applied}: {exc}")
+                    continue
+                if teacher is not None and config.normalize_observations:
+                    problems.append(
+                        f"{where}{task}/{algo}: normalize_observations is not supported by "
+                        "distillation (a teacher arm's files must leave it off)"
+                    )
+        return problems
+
+
+class ArmSpec(_Grid):
+    """An arm of a study: a named extra group of runs with its own tasks, algorithms, seeds,
+    budgets, overrides and hyperparameter files, and optionally a ``teacher`` that makes every
+    run a DAgger student (:class:`~sumo_rl_drive.experiments.distill.DistillSpec`). Its runs
+    go into ``<out>/arms/<name>/``; the study's resources, device, baseline, keep_checkpoints
+    and sim_isolation apply to them too (frozen)."""
+
+    steps: PerTask | None = Field(  # type: ignore[assignment]
+        default=None,
+        description=(
+            "environment steps per run [steps] (number or task mapping); required without a "
+            "teacher, refused with one (a student's budget is labels x iterations + "
+            "finetune_steps)"
+        ),
+    )
+    teacher: DistillSpec | None = Field(
+        default=None,
+        description=(
+            "distillation settings (teacher, labels, iterations, ...): every run of the arm is "
+            "a pixel student distilled from the teacher (train --teacher)"
+        ),
+    )
+
+    @model_validator(mode="after")
+    def _check_teacher(self) -> ArmSpec:
+        if self.teacher is None:
+            if self.steps is None:
+                raise ValueError(f"arm {self.name!r}: give steps (or a teacher)")
+            return self
+        if self.steps is not None:
+            raise ValueError(
+                f"arm {self.name!r} has a teacher: its budget is teacher.labels x "
+                "teacher.iterations + teacher.finetune_steps; leave steps out"
+            )
+        if self.n_envs != 1:
+            raise ValueError(f"arm {self.name!r} has a teacher: a student trains in one env")
+        pixels = pixel_tasks()
+        other = [task for task in self.tasks if task not in pixels]
+        if other:
+            raise ValueError(
+                f"arm {self.name!r} has a teacher, which trains a pixel student: "
+                f"{', '.join(other)} {'is' if len(other) == 1 else 'are'} not a pixel task "
+                f"(pixel tasks: {', '.join(pixels)})"
+            )
+        return self
+
+    def _steps(self, task: str) -> int:
+        if self.teacher is not None:
+            return self.teacher.total_labels + self.teacher.finetune_steps
+        return self.per_task("steps", task)
+
+
+class StudySpec(_Grid):
+    """A study file: tasks × algorithms × seeds, their budgets and overrides, and its arms
+    (frozen)."""
+
+    resources: Resources = Field(default_factory=Resources, description="per run")
+    device: Device = Field(default="auto", description="torch device of every run")
+    baseline: bool = Field(
+        default=True,
+        description="evaluate the task's baseline controller at the end of every run",
+    )
+    keep_checkpoints: KeepCheckpoints = Field(
+        default="all",
+        description="checkpoint models each run keeps: every one, or the latest only",
+    )
+    sim_isolation: Isolation = Field(
+        default="auto",
+        description="where each run's training SUMO runs ('process': it survives a SUMO crash)",
+    )
+    arms: tuple[ArmSpec, ...] = Field(
+        default=(),
+        description=(
+            "named extra groups of runs, each with its own tasks, algos, seeds, budgets, "
+            "hyperparameters and optional teacher; runs in <out>/arms/<name>/"
+        ),
+    )
+
+    @field_validator("arms")
+    @classmethod
+    def _check_arms(cls, value: tuple[ArmSpec, ...]) -> tuple[ArmSpec, ...]:
+        _unique(tuple(arm.name for arm in value), "arm name")
+        return value
+
+    def runs(self) -> tuple[RunSpec, ...]:
+        """The main grid's runs: one per (task, algo, seed), in that order (tasks outermost);
+        the arms' are in :meth:`all_runs`."""
+        return self._run_specs(self)
+
+    def arm(self, name: str) -> ArmSpec:
+        """The arm called ``name``."""
+        for arm in self.arms:
+            if arm.name == name:
+                return arm
+        raise KeyError(name)
+
+    def all_runs(self, out: str | os.PathLike[str]) -> tuple[StudyRun, ...]:
+        """Every run of the study with ``out`` its folder of run folders: the main grid's
+        (:meth:`runs`, into ``out``), then each arm's in the file's order (into
+        ``<out>/arms/<name>``)."""
+        root = Path(out)
+        grid = tuple(StudyRun(run, root) for run in self.runs())
+        arms = tuple(
+            StudyRun(run, arm_dir(root, arm.name), arm.teacher, arm.name)
+            for arm in self.arms
+            for run in arm._run_specs(self)
+        )
+        return grid + arms
+
+    def check_hyperparameters(self, source: str = "study") -> None:
+        """Resolve every (task, algo) pair's file with its overrides and its hyperparameter
+        files, the main grid's and every arm's.
+
+        Raises:
+            StudyError: a pair whose file is missing or whose overrides are invalid (the first
+                few such pairs, each with its arm, the scopes that were applied and the
+                reason).
+        """
+        problems = self._problems("", None)
+        for arm in self.arms:
+            problems += arm._problems(f"arm {arm.name}: ", arm.teacher)
         if problems:
             shown = problems[:5]
             more = len(problems) - len(shown)
@@ -267,6 +423,46 @@ class StudySpec(BaseModel):
             raise StudyError(
                 f"{source}: hyperparameters do not resolve:\n" + "\n".join(shown) + tail
             )
+
+
+@dataclasses.dataclass(frozen=True)
+class StudyRun:
+    """One run of a study where it goes: its settings, the folder of its run folder (the
+    study's ``out``, or ``<out>/arms/<arm>``), its teacher (a DAgger student) and its arm
+    (none: the main grid)."""
+
+    spec: RunSpec
+    out: Path
+    teacher: DistillSpec | None = None
+    arm: str | None = None
+
+    @property
+    def label(self) -> str:
+        """``<task>/<algo>/seed<S>``, an arm's ``arms/<arm>/<task>/<algo>/seed<S>``."""
+        prefix = f"{ARMS_FOLDER}/{self.arm}/" if self.arm is not None else ""
+        return prefix + run_label(self.spec)
+
+    @property
+    def folder(self) -> Path:
+        """Its run folder, ``<out>/<task>/<algo>/seed<S>``."""
+        return run_dir(self.out, self.spec.task, self.spec.algo, self.spec.seed)
+
+    @property
+    def log(self) -> Path:
+        """Its log, next to its folder (:func:`log_path`)."""
+        return log_path(self.spec, self.out)
+
+    def finished(self) -> bool:
+        """Whether its folder holds its summary (``result.json``)."""
+        return is_finished(self.spec, self.out)
+
+    def args(self) -> list[str]:
+        """Its ``sumo-rl-drive`` arguments (:func:`train_args`)."""
+        return train_args(self.spec, self.out, self.teacher)
+
+    def command(self, python: str | None = None) -> list[str]:
+        """Its command line (:func:`train_command`)."""
+        return train_command(self.spec, self.out, python, self.teacher)
 
 
 _T = TypeVar("_T")
@@ -282,7 +478,23 @@ def _unique(values: tuple[_T, ...], what: str) -> tuple[_T, ...]:
 def _known_keys(loc: tuple[int | str, ...]) -> list[str]:
     if loc and loc[0] == "resources":
         return list(Resources.model_fields)
+    if loc[:1] == ("arms",) and len(loc) > 3 and loc[2] == "teacher":
+        return list(DistillSpec.model_fields)
+    if loc[:1] == ("arms",) and len(loc) > 2:
+        return list(ArmSpec.model_fields)
     return list(StudySpec.model_fields)
+
+
+def _where(loc: tuple[int | str, ...], data: object) -> str:
+    """An error's key, ``a.b.c``; an arm's index replaced by its name (``arms.student.x``)."""
+    parts = [str(k) for k in loc]
+    if len(loc) > 1 and loc[0] == "arms" and isinstance(loc[1], int):
+        arms = data.get("arms") if isinstance(data, Mapping) else None
+        arm = arms[loc[1]] if isinstance(arms, list) and loc[1] < len(arms) else None
+        name = arm.get("name") if isinstance(arm, Mapping) else None
+        if isinstance(name, str) and name:
+            parts[1] = name
+    return ".".join(parts) or "(top level)"
 
 
 def validate_study(data: object, source: str = "study") -> StudySpec:
@@ -294,7 +506,7 @@ def validate_study(data: object, source: str = "study") -> StudySpec:
         problems = []
         for err in exc.errors():
             loc = tuple(err["loc"])
-            key = ".".join(str(k) for k in loc) or "(top level)"
+            key = _where(loc, data)
             reason = err["msg"].removeprefix("Value error, ")
             if err["type"] == "extra_forbidden":
                 reason = f"unknown key (known keys: {', '.join(_known_keys(loc))})"
@@ -362,8 +574,34 @@ def flatten_overrides(overrides: Mapping[str, Any], prefix: str = "") -> list[st
     return out
 
 
-def train_args(run: RunSpec, out: str | os.PathLike[str]) -> list[str]:
-    """The arguments of ``sumo-rl-drive`` that train ``run`` into ``out`` (made absolute)."""
+def _absolute(value: str) -> str:
+    return str(Path(value).absolute())
+
+
+def teacher_args(teacher: DistillSpec) -> list[str]:
+    """The ``train`` arguments of a DAgger student's settings: ``--teacher`` (a run folder
+    made absolute), ``--labels``, ``--iterations``, ``--finetune-steps`` (when not 0) and a
+    ``--distill KEY=VALUE`` for every other setting the study gave."""
+    name = teacher.teacher
+    args = [
+        "--teacher", name if name == BASELINE_TEACHER else _absolute(name),
+        "--labels", str(teacher.labels),
+        "--iterations", str(teacher.iterations),
+    ]  # fmt: skip
+    if teacher.finetune_steps:
+        args += ["--finetune-steps", str(teacher.finetune_steps)]
+    given = {"teacher", "labels", "iterations", "finetune_steps"}
+    others = teacher.model_dump(mode="json", include=teacher.model_fields_set - given)
+    for item in flatten_overrides(others):
+        args += ["--distill", item]
+    return args
+
+
+def train_args(
+    run: RunSpec, out: str | os.PathLike[str], teacher: DistillSpec | None = None
+) -> list[str]:
+    """The arguments of ``sumo-rl-drive`` that train ``run`` into ``out`` (made absolute);
+    with ``teacher``, as a DAgger student of it (:func:`teacher_args`)."""
     args = [
         "train",
         "--task", run.task,
@@ -376,6 +614,11 @@ def train_args(run: RunSpec, out: str | os.PathLike[str]) -> list[str]:
     ]  # fmt: skip
     for item in flatten_overrides(run.overrides):
         args += ["--set", item]
+    root = run.hyperparameter_root
+    if root is not None:
+        args += ["--hyperparameters", root if root in PROFILES else _absolute(root)]
+    if teacher is not None:
+        args += teacher_args(teacher)
     args += ["--out", str(Path(out).absolute()), "--device", run.device]
     if run.torch_threads is not None:
         args += ["--threads", str(run.torch_threads)]
@@ -389,10 +632,13 @@ def train_args(run: RunSpec, out: str | os.PathLike[str]) -> list[str]:
 
 
 def train_command(
-    run: RunSpec, out: str | os.PathLike[str], python: str | None = None
+    run: RunSpec,
+    out: str | os.PathLike[str],
+    python: str | None = None,
+    teacher: DistillSpec | None = None,
 ) -> list[str]:
     """``python -m sumo_rl_drive.cli train ... --resume`` for ``run`` (python: this one)."""
-    return [python or sys.executable, "-m", "sumo_rl_drive.cli", *train_args(run, out)]
+    return [python or sys.executable, "-m", "sumo_rl_drive.cli", *train_args(run, out, teacher)]
 
 
 def run_label(run: RunSpec) -> str:
@@ -416,14 +662,25 @@ def study_dir(spec: StudySpec, out: str | os.PathLike[str]) -> Path:
     return Path(out) / STUDY_FOLDER / spec.name
 
 
+def arm_dir(out: str | os.PathLike[str], arm: str) -> Path:
+    """The folder of an arm's run folders, ``<out>/arms/<arm>`` (a runs folder of its own:
+    ``sumo-rl-drive report <out>/arms/<arm>``)."""
+    return Path(out) / ARMS_FOLDER / arm
+
+
 __all__ = [
     "ANY",
+    "ARMS_FOLDER",
+    "NAME_PATTERN",
     "STUDY_FOLDER",
+    "ArmSpec",
     "PerTask",
     "Resources",
     "StudyError",
     "StudyFileNotFoundError",
+    "StudyRun",
     "StudySpec",
+    "arm_dir",
     "bundled_studies",
     "flatten_overrides",
     "is_finished",
@@ -432,6 +689,7 @@ __all__ = [
     "run_label",
     "study_dir",
     "study_path",
+    "teacher_args",
     "train_args",
     "train_command",
     "validate_study",

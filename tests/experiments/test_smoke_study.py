@@ -1,9 +1,11 @@
 """The shipped smoke study end to end, as a user runs it: study -> report -> record.
 
 ``train/studies/smoke.yaml`` trains a vector task (CruiseControl-v0) and a pixel task
-(LaneKeepingPixels-v0) with sac and dqn over two seeds, each run its own process; the report
-aggregates the eight run folders; a video is recorded from one of them. Every output is read
-back and checked for its content.
+(LaneKeepingPixels-v0) with sac and dqn over two seeds, each run its own process, and two arms
+of one LaneKeepingPixels-v0 sac run each: one on the CPU profile (a tiny frozen encoder
+pretrained first) and one DAgger student of the baseline controller; the report aggregates the
+eight run folders of the grid, another the student's arm; a video is recorded from one run.
+Every output is read back and checked for its content.
 """
 
 from __future__ import annotations
@@ -17,7 +19,8 @@ import numpy as np
 import pytest
 
 from sumo_rl_drive.cli import main
-from sumo_rl_drive.experiments.runfiles import RunPaths, read_csv
+from sumo_rl_drive.experiments.runfiles import RunPaths, read_csv, read_settings
+from sumo_rl_drive.experiments.runset import discover_runs
 from sumo_rl_drive.experiments.study import load_study
 from tests.helpers import REPO
 
@@ -25,10 +28,40 @@ SMOKE = REPO / "train" / "studies" / "smoke.yaml"
 
 
 @pytest.mark.timeout(900)
-def test_smoke_study_train_report_record(tmp_path: Path) -> None:
+def test_smoke_study_train_report_record(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("SUMO_RL_DRIVE_CACHE", str(tmp_path / "cache"))  # the encoder: made here
     study = load_study(SMOKE)
     runs = tmp_path / "runs"
     assert main(["study", str(SMOKE), "--workers", "2", "--out", str(runs)]) == 0
+    record = json.loads((runs / ".studies" / "smoke" / "report.json").read_text())
+    arms = [(o["arm"], o["status"]) for o in record["outcomes"]]
+    assert arms == [(None, "finished")] * 8 + [("cpu-profile", "finished"), ("student", "finished")]
+
+    # the arms: each run in its own runs folder, finished with what its arm asked for
+    cpu, student = (r for r in study.all_runs(runs) if r.arm is not None)
+    assert cpu.folder == runs / "arms" / "cpu-profile" / "LaneKeepingPixels-v0" / "sac" / "seed0"
+    assert student.folder == runs / "arms" / "student" / "LaneKeepingPixels-v0" / "sac" / "seed0"
+    for arm in (cpu, student):
+        result = json.loads(RunPaths(arm.folder).result.read_text())
+        assert result["status"] == "finished" and result["steps"] == arm.spec.steps
+        assert arm.log.is_file() and RunPaths(arm.folder).model.is_file()
+    encoder = json.loads((cpu.folder / "encoder.json").read_text())  # pretrained, then frozen
+    assert encoder["spec"]["frames"] == 300
+    assert Path(encoder["file"]).is_relative_to(tmp_path / "cache")
+    config = read_settings(RunPaths(cpu.folder).config, ValueError)
+    assert Path(config["hyperparameter_file"]).parts[-3:-2] == ("cpu",)
+    config = read_settings(RunPaths(student.folder).config, ValueError)
+    assert config["distill"]["teacher"] == "baseline" and config["labels"] == 300
+    result = json.loads(RunPaths(student.folder).result.read_text())
+    assert result["distill"]["teacher"]["kind"] == "baseline"
+    steps = [int(r["env_steps"]) for r in read_csv(RunPaths(student.folder).evaluations)]
+    assert steps == [300]  # one evaluation per DAgger iteration
+    # an arm is a runs folder of its own; the main one passes over the arms without a note
+    out = tmp_path / "report-student"
+    assert main(["report", str(runs / "arms" / "student"), "--out", str(out), "--reps", "200"]) == 0
+    assert "LaneKeepingPixels-v0" in (out / "report.md").read_text()
+    main_set = discover_runs(runs)
+    assert len(main_set.runs) == 8 and not main_set.notes
 
     # every run finished, with a checkpoint evaluation at 0, every eval_every, and the end
     finals: dict[tuple[str, str], list[float]] = {}

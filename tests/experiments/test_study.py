@@ -1,6 +1,7 @@
 """Studies (``sumo-rl-drive study``): the file and its errors, expansion into runs and the
-override precedence, the shipped study files, a real tiny study with local workers (killed and
-started again, one run's summary removed, a failing run) and one through a local Ray."""
+override precedence, arms (their errors, folders and commands), the shipped study files, a real
+tiny study with local workers (killed and started again, one run's summary removed, a failing
+run) and one through a local Ray."""
 
 from __future__ import annotations
 
@@ -16,12 +17,14 @@ from typing import Any
 import pytest
 import yaml
 
-from sumo_rl_drive.cli import main
+from sumo_rl_drive.cli import build_parser, main
+from sumo_rl_drive.experiments.distill import DistillSpec
 from sumo_rl_drive.experiments.hyperparams import train_dir
 from sumo_rl_drive.experiments.local_runner import run_local
 from sumo_rl_drive.experiments.run import parse_overrides
 from sumo_rl_drive.experiments.runfiles import RunPaths
 from sumo_rl_drive.experiments.study import (
+    ArmSpec,
     StudyError,
     StudyFileNotFoundError,
     flatten_overrides,
@@ -32,7 +35,7 @@ from sumo_rl_drive.experiments.study import (
     validate_study,
 )
 
-CC, LK = "CruiseControl-v0", "LaneKeeping-v0"
+CC, LK, LKP = "CruiseControl-v0", "LaneKeeping-v0", "LaneKeepingPixels-v0"
 # Small networks, an early first update and a tiny buffer: real gradient steps in seconds.
 TINY: dict[str, Any] = {
     "learning_starts": 100,
@@ -136,6 +139,155 @@ def test_the_cli_reports_a_bad_study_file_with_exit_code_2(
     assert "unknown algorithm 'ppo'" in capsys.readouterr().out
 
 
+# --- arms ------------------------------------------------------------------------------------
+
+
+def cpu_arm(**changes: Any) -> dict[str, Any]:
+    """An arm of one LaneKeepingPixels-v0 sac run on the CPU profile, with ``changes``."""
+    data: dict[str, Any] = {
+        "name": "cpu",
+        "tasks": [LKP],
+        "algos": ["sac"],
+        "seeds": [0],
+        "hyperparameters": "cpu",
+        "steps": 600,
+        "overrides": {"*": {"pretrained_encoder": {"frames": 300, "epochs": 1}}},
+    }
+    return data | changes
+
+
+def student_arm(**changes: Any) -> dict[str, Any]:
+    """An arm of one LaneKeepingPixels-v0 sac DAgger student of the baseline, with ``changes``."""
+    data: dict[str, Any] = {
+        "name": "student",
+        "tasks": [LKP],
+        "algos": ["sac"],
+        "seeds": [0],
+        "teacher": {"teacher": "baseline", "labels": 300, "iterations": 1},
+    }
+    return data | changes
+
+
+def test_arm_errors_name_the_arm_and_the_key(tmp_path: Path) -> None:
+    path, msg = load_error(tmp_path, study(arms=[cpu_arm(stepz=10)]))
+    assert str(path) in msg and "arms.cpu.stepz: unknown key (known keys: name, tasks," in msg
+    assert "hyperparameters, teacher)" in msg
+    _, msg = load_error(tmp_path, study(arms=[student_arm(teacher={"teacher": "x", "lables": 3})]))
+    assert (
+        "arms.student.teacher.lables: unknown key (known keys: teacher, labels, iterations" in msg
+    )
+    _, msg = load_error(tmp_path, study(arms=[student_arm(teacher={"teacher": "x", "labels": 0})]))
+    assert "arms.student.teacher.labels: Input should be greater than 0" in msg
+    _, msg = load_error(tmp_path, study(arms=[student_arm(tasks=[LKP, CC])]))  # a vector task
+    assert "arms.student: arm 'student' has a teacher, which trains a pixel student" in msg
+    assert f"{CC} is not a pixel task (pixel tasks: {LKP}" in msg
+    _, msg = load_error(tmp_path, study(arms=[student_arm(steps=100)]))
+    assert "arm 'student' has a teacher: its budget is teacher.labels x" in msg
+    _, msg = load_error(tmp_path, study(arms=[cpu_arm(steps=None)]))
+    assert "arms.cpu: arm 'cpu': give steps (or a teacher)" in msg
+    _, msg = load_error(tmp_path, study(arms=[cpu_arm(), student_arm(name="cpu")]))
+    assert "arms: arm name listed more than once: cpu" in msg
+    _, msg = load_error(tmp_path, study(arms=[cpu_arm(name="my arm")]))
+    assert "arms.my arm.name: String should match pattern" in msg
+    _, msg = load_error(tmp_path, study(arms=[cpu_arm(overrides={"td3": {}})]))
+    assert "arms.cpu.overrides: key 'td3' is not '*', an algorithm of this study (sac)" in msg
+
+
+def test_a_bad_profile_is_refused_and_an_arm_resolves_with_its_own(tmp_path: Path) -> None:
+    _, msg = load_error(tmp_path, study(arms=[cpu_arm(hyperparameters="gpu")]))
+    assert "arms.cpu.hyperparameters: 'gpu' is neither a profile (thesis, cpu) nor a folder" in msg
+    _, msg = load_error(tmp_path, study(hyperparameters=str(tmp_path / "nope")))
+    assert "hyperparameters: '" in msg and "nope' is neither a profile" in msg
+    # the arm's file is the CPU profile's: pretrained_encoder is a key of it (not of train/)
+    bad = cpu_arm(overrides={"*": {"pretrained_encoder": {"frames": 0}}})
+    _, msg = load_error(tmp_path, study(arms=[bad]))
+    assert "hyperparameters do not resolve" in msg and f"arm cpu: {LKP}/sac with overrides" in msg
+    assert "pretrained_encoder" in msg
+    _, msg = load_error(
+        tmp_path, study(tasks=[LKP], hyperparameters="thesis", overrides=bad["overrides"])
+    )
+    assert f"\n{LKP}/sac with overrides '*'" in msg  # the grid's thesis file has no encoder
+    # a student's files must not normalize observations (distillation refuses it)
+    _, msg = load_error(tmp_path, study(arms=[student_arm(hyperparameters="cpu")]))
+    assert f"arm student: {LKP}/sac: normalize_observations is not supported" in msg
+    folder = tmp_path / "files"  # a folder of files works like a profile
+    (folder / CC).mkdir(parents=True)
+    (folder / CC / "sac.yaml").write_text((train_dir() / CC / "sac.yaml").read_text())
+    spec = validate_study(study(hyperparameters=str(folder)))
+    assert spec.runs()[0].hyperparameter_root == str(folder)
+
+
+def test_arm_runs_go_to_their_own_folders_with_their_commands(tmp_path: Path) -> None:
+    folder_teacher = student_arm(
+        name="from-run",
+        seeds=[1, 2],
+        teacher={"teacher": "runs/teacher", "labels": 200, "iterations": 2, "epochs": 2,
+                 "beta": [1.0, 0.0], "finetune_steps": 100},
+    )  # fmt: skip
+    spec = validate_study(
+        study(hyperparameters="cpu", arms=[cpu_arm(), student_arm(), folder_teacher])
+    )
+    out = tmp_path / "out"
+    runs = spec.all_runs(out)
+    assert [r.spec for r in runs[:1]] == list(spec.runs())  # the grid first, unchanged
+    assert [(r.arm, r.label) for r in runs] == [
+        (None, f"{CC}/sac/seed0"),
+        ("cpu", f"arms/cpu/{LKP}/sac/seed0"),
+        ("student", f"arms/student/{LKP}/sac/seed0"),
+        ("from-run", f"arms/from-run/{LKP}/sac/seed1"),
+        ("from-run", f"arms/from-run/{LKP}/sac/seed2"),
+    ]
+    assert runs[1].folder == out / "arms" / "cpu" / LKP / "sac" / "seed0"
+    assert runs[1].log == out / "arms" / "cpu" / LKP / "sac" / "seed0.log"
+    assert runs[2].teacher == DistillSpec(teacher="baseline", labels=300, iterations=1)
+    assert [r.spec.steps for r in runs[2:]] == [300, 500, 500]  # labels x iterations + finetune
+
+    def flags(cmd: list[str]) -> dict[str, list[str]]:
+        got: dict[str, list[str]] = {}
+        for i, arg in enumerate(cmd[:-1]):
+            if arg.startswith("--") and not cmd[i + 1].startswith("--"):
+                got.setdefault(arg, []).append(cmd[i + 1])
+        return got
+
+    grid, cpu, student, from_run, _ = (flags(r.command()) for r in runs)
+    assert grid["--hyperparameters"] == ["cpu"] and grid["--out"] == [str(out.absolute())]
+    assert cpu["--hyperparameters"] == ["cpu"] and "--teacher" not in cpu
+    assert cpu["--out"] == [str((out / "arms" / "cpu").absolute())]
+    assert "pretrained_encoder.frames=300" in cpu["--set"]
+    assert "--hyperparameters" not in student and "--distill" not in student
+    assert (student["--teacher"], student["--labels"], student["--iterations"]) == (
+        ["baseline"], ["300"], ["1"]
+    )  # fmt: skip
+    assert student["--out"] == [str((out / "arms" / "student").absolute())]
+    assert from_run["--teacher"] == [str(Path("runs/teacher").absolute())]
+    assert from_run["--finetune-steps"] == ["100"]
+    assert sorted(from_run["--distill"]) == ["beta=[1.0, 0.0]", "epochs=2"]
+    # the command parses back into the same distillation (train --teacher's own parsing)
+    args = build_parser().parse_args(runs[3].args())
+    settings = {"teacher": args.teacher, "labels": args.labels, "iterations": args.iterations,
+                "finetune_steps": args.finetune_steps, **parse_overrides(args.distill)}  # fmt: skip
+    teacher = str(Path("runs/teacher").absolute())  # made absolute: trials run elsewhere
+    assert runs[3].teacher is not None
+    assert DistillSpec(**settings) == runs[3].teacher.model_copy(update={"teacher": teacher})
+    assert args.out == str((out / "arms" / "from-run").absolute()) and args.resume
+
+
+def test_dry_run_lists_the_arm_runs_after_the_grid(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "out"
+    path = write(tmp_path, study(arms=[cpu_arm(), student_arm()]))
+    done = RunPaths(out / "arms" / "student" / LKP / "sac" / "seed0").result
+    done.parent.mkdir(parents=True)
+    done.write_text("{}")
+    assert main(["study", str(path), "--out", str(out), "--dry-run"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 3 and f"--out {out} " in lines[0]
+    assert "--hyperparameters cpu" in lines[1] and f"--out {out / 'arms' / 'cpu'} " in lines[1]
+    assert lines[2].startswith("# finished, skipped: ") and "--teacher baseline" in lines[2]
+    assert isinstance(load_study(path).arm("cpu"), ArmSpec)
+
+
 # --- expansion, overrides, commands ----------------------------------------------------------
 
 
@@ -214,7 +366,12 @@ def test_shipped_study_files_load_and_resolve() -> None:
     files = sorted((train_dir() / "studies").glob("*.yaml"))
     assert {f.stem for f in files} >= {"smoke", "thesis", "cpu"}
     specs = {f.stem: load_study(f) for f in files}  # resolves every (task, algo) pair
-    assert len(specs["smoke"].runs()) == 8
+    smoke = specs["smoke"]
+    assert len(smoke.runs()) == 8
+    assert [a.name for a in smoke.arms] == ["cpu-profile", "student"]
+    assert smoke.arm("cpu-profile").hyperparameters == "cpu"
+    assert smoke.arm("student").teacher == DistillSpec(teacher="baseline", labels=300, iterations=1)
+    assert len(smoke.all_runs("runs")) == 10
     thesis = specs["thesis"]
     assert len(thesis.tasks) == 11 and len(thesis.algos) == 8 and len(thesis.seeds) == 5
     assert thesis.per_task("eval_episodes", "Navigation-v0") == 30
