@@ -205,6 +205,51 @@ def fit_encoder(
     return encoder, metrics
 
 
+def probe_r2(
+    encoder: PixelEncoder, images: np.ndarray, targets: np.ndarray, seed: int = 0
+) -> list[float | None]:
+    """R² per feature of a linear probe: least squares from the encoder's features to the
+    privileged vector on 90 % of the frames, scored on the other 10 % (None: a feature
+    constant there). It tells how much of what the image shows the features keep, whatever
+    the encoder was trained for."""
+    rng = np.random.default_rng(seed)
+    order = rng.permutation(len(images))
+    n_val = max(1, len(images) // 10)
+    val, train = order[:n_val], order[n_val:]
+    feats = np.concatenate(
+        [encoder.encode(images[i : i + 512]) for i in range(0, len(images), 512)]
+    )
+    design = np.hstack([feats, np.ones((len(feats), 1), np.float32)])
+    weights, *_ = np.linalg.lstsq(design[train], targets[train], rcond=None)
+    pred = design[val] @ weights
+    err = ((pred - targets[val]) ** 2).mean(axis=0)
+    var = targets[val].var(axis=0)
+    return [round(float(1 - e / v), 4) if v > 1e-9 else None for e, v in zip(err, var, strict=True)]
+
+
+def compare_targets(
+    task: str, frames: int = 10_000, epochs: int = 4, seed: int = 0
+) -> dict[str, dict[str, Any]]:
+    """Both pretraining targets on the same frames: each encoder's linear-probe R² per
+    privileged feature (:func:`probe_r2`) and its training time [s] (docs/algorithms/
+    pixels-on-cpu.md, "Which target")."""
+    images, targets = collect_frames(task, frames, seed, EncoderSpec().action_noise)
+    out: dict[str, dict[str, Any]] = {}
+    for target in ("privileged", "autoencoder"):
+        spec = EncoderSpec(target=target, frames=frames, epochs=epochs)
+        start = time.process_time()
+        encoder, metrics = fit_encoder(images, targets, spec, seed)
+        r2 = probe_r2(encoder, images, targets, seed)
+        scored = [v for v in r2 if v is not None]
+        out[target] = {
+            "cpu_s": round(time.process_time() - start, 1),
+            "validation_loss": metrics["validation_loss"],
+            "probe_r2": r2,
+            "probe_r2_median": float(np.median(scored)) if scored else None,
+        }
+    return out
+
+
 def pretrained_encoder(
     task: str, spec: EncoderSpec, seed: int, log: Callable[[str], None] | None = None
 ) -> EncoderArtifact:
@@ -246,7 +291,9 @@ __all__ = [
     "EncoderError",
     "cache_dir",
     "collect_frames",
+    "compare_targets",
     "encoder_key",
     "fit_encoder",
     "pretrained_encoder",
+    "probe_r2",
 ]

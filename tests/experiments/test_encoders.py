@@ -160,3 +160,16 @@ def test_the_encoder_needs_the_task_and_a_dict_policy() -> None:
         )
     with pytest.raises(HyperparameterError, match="augmentation needs images"):
         resolve_hyperparameters("LaneKeeping-v0", "sac", {"augmentation": "random_shift"})
+
+
+def test_a_linear_probe_scores_what_the_features_keep() -> None:
+    from sumo_rl_drive.experiments.encoders import probe_r2
+
+    rng = np.random.default_rng(1)
+    images = rng.integers(0, 256, (80, 1, 84, 84), dtype=np.uint8)
+    encoder = PixelEncoder(1, 84, 84, 8)
+    feats = encoder.encode(images)
+    # a target linear in the features is recovered exactly; a constant one has no R²
+    targets = np.stack([feats[:, 0] * 2 + 1, np.zeros(80, np.float32)], axis=1)
+    r2 = probe_r2(encoder, images, targets)
+    assert r2[0] == pytest.approx(1.0, abs=1e-3) and r2[1] is None
