@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -138,6 +139,11 @@ def test_discovery_loads_runs_and_notes_odd_folders(study: Path) -> None:
     (study / ".studies" / "smoke").mkdir(parents=True)
     (study / ".studies" / "smoke" / "report.json").write_text("{}")
     (study / CC / "sac" / "seed0.log").write_text("a run's log\n")
+    arm = study / "arms" / "student"  # a study's arm: a runs folder of its own
+    shutil.copytree(study / CC / "sac" / "seed0", arm / CC / "sac" / "seed0")
+    (arm / CC / "sac" / "seed0.log").write_text("a run's log\n")
+    assert [(r.task, r.seed) for r in discover_runs(arm).runs] == [(CC, 0)]
+    assert not discover_runs(arm).notes
     runset = discover_runs(study)
     assert runset.tasks() == [CC, NAV]
     by_algo = runset.of_task(CC)
