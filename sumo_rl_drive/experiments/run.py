@@ -334,10 +334,18 @@ def _check_same_run(paths: RunPaths, spec: RunSpec, config: OffPolicyConfig) -> 
     stored = read_settings(paths.config, RunError)
     now = _settings(spec, config)
     changed = []
+    models: dict[str, type[BaseModel]] = {"run": RunSpec, "hyperparameters": type(config)}
     for section in ("run", "hyperparameters"):
         before, after = stored.get(section, {}), now[section]
+        fields = models[section].model_fields
         for key in sorted(set(before) | set(after)):
             if key in _MAY_CHANGE and section == "run":
+                continue
+            # a setting added after the run started reads as its default
+            default = (
+                fields[key].default if key in fields and not fields[key].is_required() else None
+            )
+            if key not in before and key in after and after[key] == _json_default(default):
                 continue
             if before.get(key) != after.get(key):
                 changed.append(f"{section}.{key}: {before.get(key)!r} -> {after.get(key)!r}")
@@ -346,6 +354,11 @@ def _check_same_run(paths: RunPaths, spec: RunSpec, config: OffPolicyConfig) -> 
             f"{paths.root}: cannot resume with other settings than the run started with "
             f"({'; '.join(changed)}); use another --out or --seed"
         )
+
+
+def _json_default(value: Any) -> Any:
+    """A field default as ``model_dump(mode="json")`` writes it."""
+    return value.model_dump(mode="json") if isinstance(value, BaseModel) else value
 
 
 def _settings(spec: RunSpec, config: OffPolicyConfig) -> dict[str, Any]:

@@ -54,3 +54,23 @@ def test_a_vector_task_file_is_kept_and_multi_agent_is_refused() -> None:
     assert spec.hyperparameters() == RunSpec(task="LaneKeeping-v0", algo="sac").hyperparameters()
     with pytest.raises(ValidationError, match="no privileged observation"):
         RunSpec(task="MultiAgentAdaptiveNavigation-v0", agents=2, observation="privileged")
+
+
+def test_a_run_started_before_a_setting_existed_resumes(tmp_path: Path) -> None:
+    """Settings added later (observation, pretrained_encoder, augmentation) read as their
+    defaults in the config.yaml of a run that started without them."""
+    import yaml
+
+    spec = RunSpec(
+        task="CruiseControl-v0", algo="dqn", steps=200, eval_every=200, eval_episodes=1,
+        baseline=False, overrides={"learning_starts": 50, "policy_kwargs": {"net_arch": [16]}},
+    )  # fmt: skip
+    train_run(spec, tmp_path)
+    config = spec.folder(tmp_path) / "config.yaml"
+    data = yaml.safe_load(config.read_text())
+    del data["run"]["observation"]
+    del data["hyperparameters"]["pretrained_encoder"], data["hyperparameters"]["augmentation"]
+    config.write_text(yaml.safe_dump(data))
+    (spec.folder(tmp_path) / "result.json").unlink()  # as if killed after its last checkpoint
+    result = train_run(spec.model_copy(update={"steps": 400}), tmp_path, resume=True)
+    assert result.final["env_steps"] == 400
