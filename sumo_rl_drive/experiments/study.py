@@ -628,6 +628,8 @@ def train_args(
         args += ["--keep-checkpoints", run.keep_checkpoints]
     if run.sim_isolation != "auto":
         args += ["--sim-isolation", run.sim_isolation]
+    if run.observation != "default":
+        args += ["--observation", run.observation]
     return [*args, "--resume", "--no-progress"]
 
 
