@@ -257,6 +257,14 @@ def cpu_entries(task_id: str, algo: str) -> list[Entry]:
         cpu = [item for item in cpu if item[0] not in names]
         at = next(i for i, (key, _, _) in enumerate(cpu) if key == "policy_kwargs")
         cpu[at:at] = [(key, value, f"{_CPU}, as {sibling}: {src}") for key, value, src in tuned]
+    if sibling and (sibling, algo) in TUNED_NET_ARCH:
+        width, note = TUNED_NET_ARCH[sibling, algo]
+        at = next(i for i, (key, _, _) in enumerate(cpu) if key == "policy_kwargs")
+        kwargs = [
+            (k, width, f"{_CPU}, as {sibling}: {note}") if k == "net_arch" else (k, v, src)
+            for k, v, src in cpu[at][1]
+        ]
+        cpu[at] = ("policy_kwargs", kwargs, cpu[at][2])
     return cpu
 
 

@@ -112,7 +112,10 @@ def test_the_cpu_profile_has_a_file_per_pair_and_encodes_every_pixel_task() -> N
                 assert cpu.pretrained_encoder is not None
                 assert cpu.pretrained_encoder.target == "privileged"
                 assert cpu.policy == "MultiInputPolicy"
-                assert cpu.policy_kwargs.net_arch == thesis.policy_kwargs.net_arch
+                # the thesis widths, or the tuned ones of the vector task of the same problem
+                sibling = {"LaneKeepingPixels-v0": "LaneKeeping-v0"}.get(task)
+                widths = load_hyperparameters(sibling or task, algo).policy_kwargs.net_arch
+                assert cpu.policy_kwargs.net_arch in (thesis.policy_kwargs.net_arch, widths)
             else:
                 assert cpu == thesis  # a vector task already learns at vector cost
 
