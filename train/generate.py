@@ -257,14 +257,9 @@ def cpu_entries(task_id: str, algo: str) -> list[Entry]:
         cpu = [item for item in cpu if item[0] not in names]
         at = next(i for i, (key, _, _) in enumerate(cpu) if key == "policy_kwargs")
         cpu[at:at] = [(key, value, f"{_CPU}, as {sibling}: {src}") for key, value, src in tuned]
-    if sibling and (sibling, algo) in TUNED_NET_ARCH:
-        width, note = TUNED_NET_ARCH[sibling, algo]
-        at = next(i for i, (key, _, _) in enumerate(cpu) if key == "policy_kwargs")
-        kwargs = [
-            (k, width, f"{_CPU}, as {sibling}: {note}") if k == "net_arch" else (k, v, src)
-            for k, v, src in cpu[at][1]
-        ]
-        cpu[at] = ("policy_kwargs", kwargs, cpu[at][2])
+    # the sibling's networks are not taken: on LaneKeepingPixels-v0 SAC (seed 0) 2 x 64 gave
+    # 0.722, 0.808, 0.792 reward/step after 10,000, 20,000, 30,000 steps, 2 x 256 0.833, 0.812,
+    # 0.854 (docs/algorithms/pixels-on-cpu.md)
     return cpu
 
 

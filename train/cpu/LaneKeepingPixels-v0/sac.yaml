@@ -19,4 +19,4 @@ normalize_observations: true  # CPU profile, as LaneKeeping-v0: project (the mai
 learning_rate: 0.001  # CPU profile, as LaneKeeping-v0: project (the main job, make train, on 2 cores): 0.82 reward/step after 20,000 steps (3e-4: 0.62)
 gamma: 0.98  # CPU profile, as LaneKeeping-v0: project (the main job, make train, on 2 cores): 0.80 reward/step after 20,000 steps (0.99: 60,000)
 policy_kwargs:
-  net_arch: [64, 64]  # CPU profile, as LaneKeeping-v0: project (the main job, make train, on 2 cores): ~170 steps/s here, table 4.1's 2 x 256 70-90
+  net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
