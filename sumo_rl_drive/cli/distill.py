@@ -8,7 +8,7 @@ from typing import Any
 
 from rich.table import Table
 
-from sumo_rl_drive.cli.common import console, validated
+from sumo_rl_drive.cli.common import console, run_spec_of, validated
 
 
 def _row(table: Table, name: str, ev: dict[str, Any]) -> None:
@@ -20,29 +20,17 @@ def cmd_distill(args: argparse.Namespace) -> int:
     """Run ``train`` with ``--teacher``: build the settings, distil, print the results."""
     import json
 
+    from sumo_rl_drive.errors import ConfigError
     from sumo_rl_drive.experiments.distill import DistillSpec, check_pixel_task, distill_run
-    from sumo_rl_drive.experiments.run import RunSpec, parse_overrides
+    from sumo_rl_drive.experiments.run import parse_overrides
 
     check_pixel_task(args.task)
-    spec = validated(
-        RunSpec,
-        "train",
-        task=args.task,
-        algo=args.algo,
-        seed=args.seed,
-        steps=args.steps,
-        n_envs=args.n_envs,
-        eval_every=args.eval_every,
-        eval_episodes=args.eval_episodes,
-        overrides=parse_overrides(args.set or []),
-        device=args.device,
-        torch_threads=args.threads,
-        baseline=args.baseline,
-        hyperparameter_root=args.hyperparameters,
-        keep_checkpoints=args.keep_checkpoints,
-        sim_isolation=args.sim_isolation,
-        agents=args.agents,
-    )
+    spec = run_spec_of(args)
+    if spec.observation != "default":
+        raise ConfigError(
+            "train --teacher: the student observes the pixel task's own observation; "
+            "--observation privileged is for a teacher's run"
+        )
     spec.hyperparameters()  # a bad file or override is refused before anything is printed
     given = {"labels": args.labels, "iterations": args.iterations}
     settings = {

@@ -8,7 +8,7 @@ from typing import Any, get_args
 
 from rich.table import Table
 
-from sumo_rl_drive.cli.common import console, validated
+from sumo_rl_drive.cli.common import console, run_spec_of
 
 
 def _eval_row(table: Table, name: str, ev: dict[str, Any], navigation: bool) -> None:
@@ -24,33 +24,14 @@ def _eval_row(table: Table, name: str, ev: dict[str, Any], navigation: bool) -> 
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.experiments.run import RunSpec, parse_overrides, train_run
+    from sumo_rl_drive.experiments.run import train_run
 
     if args.teacher is not None:  # distillation (docs/experiments/distillation.md)
         from sumo_rl_drive.cli.distill import cmd_distill
 
         return cmd_distill(args)
 
-    spec = validated(
-        RunSpec,
-        "train",
-        task=args.task,
-        algo=args.algo,
-        seed=args.seed,
-        steps=args.steps,
-        n_envs=args.n_envs,
-        eval_every=args.eval_every,
-        eval_episodes=args.eval_episodes,
-        overrides=parse_overrides(args.set or []),
-        device=args.device,
-        torch_threads=args.threads,
-        baseline=args.baseline,
-        hyperparameter_root=args.hyperparameters,
-        keep_checkpoints=args.keep_checkpoints,
-        sim_isolation=args.sim_isolation,
-        agents=args.agents,
-        observation=args.observation,
-    )
+    spec = run_spec_of(args)
     spec.hyperparameters()  # a bad file or override is refused before anything is printed
     console.print(
         f"training {spec.algo} on {spec.task} for {spec.steps:,} steps (seed {spec.seed}, "

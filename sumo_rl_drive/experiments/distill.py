@@ -62,7 +62,7 @@ from sumo_rl_drive.experiments.distill_spec import (
 )
 from sumo_rl_drive.experiments.hyperparams import hyperparameter_path
 from sumo_rl_drive.experiments.provenance import versions
-from sumo_rl_drive.experiments.run import RunResult, RunSpec
+from sumo_rl_drive.experiments.run_spec import RunResult, RunSpec, existing_run
 from sumo_rl_drive.experiments.runfiles import RunPaths, split_rows_after, write_json
 from sumo_rl_drive.experiments.teachers import (
     BaselineTeacher,
@@ -118,24 +118,12 @@ def distill_run(
     if teacher is None:
         teacher = make_teacher(distill.teacher, run.task)
     paths = RunPaths(run.folder(out))
-    if paths.result.exists():
-        if not resume:
-            raise DistillError(
-                f"{paths.root} holds a finished run; use --resume to report it, or another "
-                f"--out or --seed"
-            )
-        note(f"{paths.root}: finished run, skipped")
-        return RunResult.read(paths, skipped=True)
+    existing = existing_run(paths, resume, note, DistillError)
+    if isinstance(existing, RunResult):
+        return existing
     settings = distill_settings(run, distill, config, teacher.identity())
     state: CheckpointState | None = None
-    if paths.root.exists() and any(paths.root.iterdir()):
-        if not resume:
-            raise DistillError(
-                f"{paths.root} holds an unfinished run; use --resume to continue it, or another "
-                f"--out or --seed"
-            )
-        if not paths.config.exists():
-            raise DistillError(f"{paths.root} is not a run folder (no {paths.config.name})")
+    if existing:
         check_same_run(paths, settings)
         state = CheckpointState.read(paths)
     paths.root.mkdir(parents=True, exist_ok=True)

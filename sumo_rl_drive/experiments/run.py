@@ -51,6 +51,7 @@ from sumo_rl_drive.experiments.run_spec import (
     RunSpec,
     check_same_run,
     env_kwargs,
+    existing_run,
     parse_override,
     parse_overrides,
     run_settings,
@@ -182,22 +183,10 @@ def train_run(
     _check_device(spec.device)
     paths = RunPaths(spec.folder(out))
     state: CheckpointState | None = None
-    if paths.result.exists():
-        if not resume:
-            raise RunError(
-                f"{paths.root} holds a finished run; use --resume to report it, or another "
-                f"--out or --seed"
-            )
-        note(f"{paths.root}: finished run, skipped")
-        return RunResult.read(paths, skipped=True)
-    if paths.root.exists() and any(paths.root.iterdir()):
-        if not resume:
-            raise RunError(
-                f"{paths.root} holds an unfinished run; use --resume to continue it, or another "
-                f"--out or --seed"
-            )
-        if not paths.config.exists():
-            raise RunError(f"{paths.root} is not a run folder (no {paths.config.name})")
+    existing = existing_run(paths, resume, note)
+    if isinstance(existing, RunResult):
+        return existing
+    if existing:
         check_same_run(paths, spec, config)
         state = CheckpointState.read(paths)
     paths.root.mkdir(parents=True, exist_ok=True)

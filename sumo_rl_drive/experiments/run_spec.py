@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, Literal
 
@@ -304,6 +304,39 @@ def run_settings(spec: RunSpec, config: OffPolicyConfig) -> dict[str, Any]:
     }
 
 
+def existing_run(
+    paths: RunPaths,
+    resume: bool,
+    note: Callable[[str], None],
+    error: type[RunError] = RunError,
+) -> RunResult | bool:
+    """What a run folder holds, checked against ``resume``: a finished run (its result,
+    reported as skipped), an unfinished run to continue (True) or nothing yet (False).
+
+    Raises:
+        error: a finished or unfinished run without ``resume``, or a folder that holds
+            something but no ``config.yaml``.
+    """
+    if paths.result.exists():
+        if not resume:
+            raise error(
+                f"{paths.root} holds a finished run; use --resume to report it, or another "
+                f"--out or --seed"
+            )
+        note(f"{paths.root}: finished run, skipped")
+        return RunResult.read(paths, skipped=True)
+    if not (paths.root.exists() and any(paths.root.iterdir())):
+        return False
+    if not resume:
+        raise error(
+            f"{paths.root} holds an unfinished run; use --resume to continue it, or another "
+            f"--out or --seed"
+        )
+    if not paths.config.exists():
+        raise error(f"{paths.root} is not a run folder (no {paths.config.name})")
+    return True
+
+
 __all__ = [
     "DEFAULT_ALGO",
     "DEFAULT_EVAL_EPISODES",
@@ -319,6 +352,7 @@ __all__ = [
     "RunSpec",
     "check_same_run",
     "env_kwargs",
+    "existing_run",
     "parse_override",
     "parse_overrides",
     "run_settings",

@@ -41,7 +41,9 @@ def test_the_same_instance_as_the_dataclass_init_and_still_frozen(cls: type) -> 
         assert list(vars(fast).items()) == list(vars(slow).items())  # values, defaults, order
         assert fast == slow and repr(fast) == repr(slow)
         if cls is not Neighbours:  # (pickled as float columns: needs real arrays)
-            assert pickle.loads(pickle.dumps(fast)) == slow
+            # a NaN default (DrivingState.lane_s) comes back as another NaN object, which
+            # == tells apart from the first: compare the reprs, which hold every field
+            assert repr(pickle.loads(pickle.dumps(fast))) == repr(slow)
         with pytest.raises(dataclasses.FrozenInstanceError):
             fast.__setattr__(fields[0].name, 1)
     if required:
