@@ -231,6 +231,16 @@ VECTOR_SIBLING = {
 a frozen encoder a pixel task learns like a vector task with more inputs."""
 
 
+CPU_AS_LANE_KEEPING: dict[tuple[str, str], str] = {
+    ("CombinedControlPixels-v0", "sac"): (
+        "on the CPU profile seed 0 reached 0.693, 0.778, 0.855 reward/step after 10,000, "
+        "20,000, 30,000 steps with these (docs/algorithms/pixels-on-cpu.md)"
+    ),
+}
+"""Pixel tasks whose CPU-profile file takes LaneKeeping-v0's tuned values although their
+vector sibling has none, with the measurement that backs it."""
+
+
 def cpu_entries(task_id: str, algo: str) -> list[Entry]:
     """The keys of ``train/cpu/<task_id>/<algo>.yaml``: the thesis file's, and for a pixel task
     a frozen pretrained encoder whose features the replay buffer stores, under a plain
@@ -252,6 +262,9 @@ def cpu_entries(task_id: str, algo: str) -> list[Entry]:
             cpu.append((key, value, source))
     sibling = VECTOR_SIBLING.get(task_id)
     tuned = TUNED.get((sibling, algo), []) if sibling else []
+    if (task_id, algo) in CPU_AS_LANE_KEEPING:
+        sibling, note = "LaneKeeping-v0", CPU_AS_LANE_KEEPING[task_id, algo]
+        tuned = [(k, v, f"{src}; {note}") for k, v, src in TUNED[sibling, algo]]
     if tuned:
         names = {key for key, _, _ in tuned}
         cpu = [item for item in cpu if item[0] not in names]

@@ -15,5 +15,8 @@ batch_size: 256  # table 4.1 (= SB3 default)
 tau: 0.005  # table 4.1 (= SB3 default)
 target_update_interval: 1  # table 4.1: target update C = 1 (= SB3 default)
 target_entropy: auto  # table 4.1: -dim A (SB3 'auto')
+normalize_observations: true  # CPU profile, as LaneKeeping-v0: project (the main job, make train, on 2 cores): velocity ~80 km/h beside curvature ~0.005 1/m; unscaled: 0.47-0.60 reward/step after 40,000-90,000 steps; on the CPU profile seed 0 reached 0.693, 0.778, 0.855 reward/step after 10,000, 20,000, 30,000 steps with these (docs/algorithms/pixels-on-cpu.md)
+learning_rate: 0.001  # CPU profile, as LaneKeeping-v0: project (the main job, make train, on 2 cores): 0.82 reward/step after 20,000 steps (3e-4: 0.62); on the CPU profile seed 0 reached 0.693, 0.778, 0.855 reward/step after 10,000, 20,000, 30,000 steps with these (docs/algorithms/pixels-on-cpu.md)
+gamma: 0.98  # CPU profile, as LaneKeeping-v0: project (the main job, make train, on 2 cores): 0.80 reward/step after 20,000 steps (0.99: 60,000); on the CPU profile seed 0 reached 0.693, 0.778, 0.855 reward/step after 10,000, 20,000, 30,000 steps with these (docs/algorithms/pixels-on-cpu.md)
 policy_kwargs:
   net_arch: [256, 256]  # table 4.1: 2 hidden layers of 256 units (f_π, used for every network)
