@@ -2,7 +2,7 @@ run:
   task: LaneKeepingPixels-v0
   algo: sac
   seed: 0
-  steps: 100000
+  steps: 30000
   n_envs: 1
   eval_every: 10000
   eval_episodes: 5
@@ -13,6 +13,7 @@ run:
   keep_checkpoints: all
   hyperparameter_root: cpu
   sim_isolation: auto
+  observation: default
   agents: null
 hyperparameter_file: /work/main/train/cpu/LaneKeepingPixels-v0/sac.yaml
 hyperparameters:
