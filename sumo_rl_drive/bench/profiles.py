@@ -42,24 +42,21 @@ from sumo_rl_drive.experiments.hyperparams import load_hyperparameters, make_mod
 __all__ = [
     "LEVERS",
     "LEVER_COLUMNS",
-    "PIXEL_TASKS",
     "PROFILE_COLUMNS",
     "LeverRow",
     "ProfileRow",
     "bench_levers",
     "bench_profiles",
     "measure",
+    "pixel_tasks",
 ]
 
-PIXEL_TASKS = (
-    "LaneKeepingPixels-v0",
-    "CombinedControlPixels-v0",
-    "AdaptiveCombinedControlPixels-v0",
-    "ObstacleAvoidance-v0",
-    "Navigation-v0",
-    "AdaptiveNavigation-v0",
-)
-"""The tasks that observe images, one per pixel task family."""
+
+def pixel_tasks() -> list[str]:
+    """The tasks that observe images (their scenario files' ``pixels``), one per family."""
+    from sumo_rl_drive.experiments.distill_spec import pixel_tasks as tasks
+
+    return tasks()
 
 
 @dataclass(frozen=True)
@@ -200,7 +197,7 @@ PROFILE_COLUMNS = (
 
 
 def bench_profiles(
-    tasks: Sequence[str] = PIXEL_TASKS,
+    tasks: Sequence[str] | None = None,
     algos: Sequence[str] = ("dqn", "double_dqn", "qrdqn", "iqn", "ddpg", "td3", "sac", "tqc"),
     profiles: Sequence[str] = ("thesis", "cpu"),
     *,
@@ -209,9 +206,9 @@ def bench_profiles(
     progress: Callable[[ProfileRow], None] | None = None,
 ) -> list[ProfileRow]:
     """:func:`measure` of every (task, algorithm, profile), the profiles of a pair one after
-    the other."""
+    the other (``tasks``: default :func:`pixel_tasks`)."""
     rows = []
-    for task in tasks:
+    for task in tasks if tasks is not None else pixel_tasks():
         for algo in algos:
             for profile in profiles:
                 c = measure(task, algo, profile, updates=updates, threads=threads)

@@ -312,10 +312,10 @@ def _training(s: Settings, report: Report) -> int:
 
 def _profiles_check(s: Settings) -> Settings:
     from sumo_rl_drive.algos import ALGORITHMS
-    from sumo_rl_drive.bench.profiles import PIXEL_TASKS
+    from sumo_rl_drive.bench.profiles import pixel_tasks
     from sumo_rl_drive.experiments.hyperparams import PROFILES
 
-    s = {**s, "tasks": list(s["tasks"] or PIXEL_TASKS), "algos": list(s["algos"] or ALGORITHMS)}
+    s = {**s, "tasks": list(s["tasks"] or pixel_tasks()), "algos": list(s["algos"] or ALGORITHMS)}
     check_tasks(s["tasks"])
     unknown = [name for name in s["algos"] if name not in ALGORITHMS]
     if unknown:

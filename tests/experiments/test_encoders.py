@@ -11,6 +11,7 @@ import torch as th
 
 from sumo_rl_drive.algos import FeatureReplayBuffer, FrozenEncoderExtractor, PixelEncoder
 from sumo_rl_drive.envs import ENVS, env_id
+from sumo_rl_drive.experiments.distill_spec import pixel_tasks
 from sumo_rl_drive.experiments.encoders import (
     CACHE_ENV,
     EncoderArtifact,
@@ -30,14 +31,7 @@ from sumo_rl_drive.experiments.hyperparams import (
     train_dir,
 )
 
-PIXEL_TASKS = [
-    "LaneKeepingPixels-v0",
-    "CombinedControlPixels-v0",
-    "AdaptiveCombinedControlPixels-v0",
-    "ObstacleAvoidance-v0",
-    "Navigation-v0",
-    "AdaptiveNavigation-v0",
-]
+PIXEL_TASKS = pixel_tasks()
 SMALL = EncoderSpec(features_dim=8, frames=120, epochs=2, batch_size=32)
 
 
