@@ -38,6 +38,8 @@ from stable_baselines3.common.buffers import DictReplayBuffer
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
 
+from sumo_rl_drive.algos.common.extractors import image_and_vector_spaces
+
 __all__ = [
     "FeatureReplayBuffer",
     "FrozenEncoderExtractor",
@@ -113,19 +115,9 @@ class FrozenEncoderExtractor(BaseFeaturesExtractor):
         image_key: str = "image",
         vector_key: str = "vector",
     ) -> None:
-        if not isinstance(observation_space, spaces.Dict) or not {image_key, vector_key} <= set(
-            observation_space.spaces
-        ):
-            raise ValueError(
-                f"FrozenEncoderExtractor needs a Dict observation space with keys {image_key!r} "
-                f"and {vector_key!r}, got {observation_space}"
-            )
-        image_space = observation_space.spaces[image_key]
-        vector_space = observation_space.spaces[vector_key]
-        if not isinstance(image_space, spaces.Box) or len(image_space.shape) != 3:
-            raise ValueError(
-                f"image space must be a channel-first Box (C, H, W), got {image_space}"
-            )
+        image_space, vector_space = image_and_vector_spaces(
+            observation_space, image_key, vector_key, "FrozenEncoderExtractor"
+        )
         vector_dim = int(spaces.flatdim(vector_space))
         super().__init__(observation_space, features_dim=encoder_dim + vector_dim)
         self.image_key = image_key

@@ -23,7 +23,40 @@ from gymnasium import spaces
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor, NatureCNN, create_mlp
 from torch import nn
 
-__all__ = ["ImageVectorExtractor"]
+__all__ = ["ImageVectorExtractor", "image_and_vector_spaces"]
+
+
+def image_and_vector_spaces(
+    observation_space: gym.Space, image_key: str, vector_key: str, owner: str
+) -> tuple[spaces.Box, spaces.Box]:
+    """The image and vector parts of a ``Dict(image, vector)`` observation space, checked.
+
+    :param observation_space: the space to check.
+    :param image_key: key of the image (a channel-first ``Box`` (C, H, W)).
+    :param vector_key: key of the vector (a ``Box``).
+    :param owner: the class that asks, named in the errors.
+    :return: ``(image_space, vector_space)``.
+    :raises TypeError: not a ``Dict`` space.
+    :raises KeyError: a key missing.
+    :raises ValueError: a part of another kind.
+    """
+    if not isinstance(observation_space, spaces.Dict):
+        raise TypeError(
+            f"{owner} needs a gymnasium.spaces.Dict observation space, got {observation_space}"
+        )
+    for key in (image_key, vector_key):
+        if key not in observation_space.spaces:
+            raise KeyError(
+                f"{owner}: key {key!r} missing from the observation space "
+                f"(keys: {list(observation_space.spaces)})"
+            )
+    image_space = observation_space.spaces[image_key]
+    vector_space = observation_space.spaces[vector_key]
+    if not isinstance(image_space, spaces.Box) or len(image_space.shape) != 3:
+        raise ValueError(f"image space must be a channel-first Box (C, H, W), got {image_space}")
+    if not isinstance(vector_space, spaces.Box):
+        raise ValueError(f"vector space must be a Box, got {vector_space}")
+    return image_space, vector_space
 
 
 class ImageVectorExtractor(BaseFeaturesExtractor):
@@ -60,25 +93,9 @@ class ImageVectorExtractor(BaseFeaturesExtractor):
         vector_key: str = "vector",
         normalized_image: bool = False,
     ) -> None:
-        if not isinstance(observation_space, spaces.Dict):
-            raise TypeError(
-                f"ImageVectorExtractor needs a gymnasium.spaces.Dict observation space, "
-                f"got {observation_space}"
-            )
-        for key in (image_key, vector_key):
-            if key not in observation_space.spaces:
-                raise KeyError(
-                    f"ImageVectorExtractor: key {key!r} missing from the observation space "
-                    f"(keys: {list(observation_space.spaces)})"
-                )
-        image_space = observation_space.spaces[image_key]
-        vector_space = observation_space.spaces[vector_key]
-        if not isinstance(image_space, spaces.Box) or len(image_space.shape) != 3:
-            raise ValueError(
-                f"image space must be a channel-first Box (C, H, W), got {image_space}"
-            )
-        if not isinstance(vector_space, spaces.Box):
-            raise ValueError(f"vector space must be a Box, got {vector_space}")
+        image_space, vector_space = image_and_vector_spaces(
+            observation_space, image_key, vector_key, "ImageVectorExtractor"
+        )
 
         vector_in = int(spaces.flatdim(vector_space))
         hidden = list(vector_net_arch) if vector_net_arch else []

@@ -59,7 +59,7 @@ def test_extractor_is_frozen_and_takes_images_or_their_features() -> None:
     cached = extractor({"image": extractor.encoder(image), "vector": vector})
     assert th.equal(raw, cached)
     assert th.equal(raw[:, 16:], vector)
-    with pytest.raises(ValueError, match="Dict observation space"):
+    with pytest.raises(TypeError, match="Dict observation space"):
         FrozenEncoderExtractor(space["image"])
 
 
