@@ -32,11 +32,12 @@ lock: setup
 		$(LOCK_ARGS) -o $(LOCK) pyproject.toml
 
 # The tests in two parts: most of them in TEST_WORKERS processes (pytest-xdist; one per core, at
-# most 4), then the `serial` ones alone (timing that needs its core); the exit code is the first
+# most 4; a worker that runs out steals queued tests, so that the long tests at the end do not
+# leave one idle), then the `serial` ones alone (timing that needs its core); the exit code is the first
 # part's failure, else the second's; a part with no tests (exit 5) fails only when both have none.
 TEST_WORKERS ?= auto --maxprocesses 4
 test: setup
-	$(PY) -m pytest -m "not slow and not serial" -n $(TEST_WORKERS) $(PYTEST_ARGS); \
+	$(PY) -m pytest -m "not slow and not serial" -n $(TEST_WORKERS) --dist worksteal $(PYTEST_ARGS); \
 	first=$$?; \
 	$(PY) -m pytest -m "serial and not slow" $(PYTEST_ARGS); \
 	second=$$?; \

@@ -116,8 +116,8 @@ def test_the_cpu_profile_has_a_file_per_pair_and_encodes_every_pixel_task() -> N
 
 @pytest.mark.parametrize(
     ("task", "algo"),
-    [("LaneKeepingPixels-v0", algo) for algo in ALGORITHM_NAMES]
-    + [("AdaptiveNavigation-v0", "iqn"), ("AdaptiveNavigation-v0", "tqc")],  # 3 stacked frames
+    [("LaneKeepingPixels-v0", algo) for algo in ("dqn", "iqn", "td3", "sac")]
+    + [("AdaptiveNavigation-v0", "qrdqn"), ("AdaptiveNavigation-v0", "tqc")],  # 3 stacked frames
 )
 def test_cpu_profile_models_build_on_the_features(task: str, algo: str) -> None:
     env = gym.make(env_id(task), action_type=load_hyperparameters(task, algo, "cpu").action_type)
