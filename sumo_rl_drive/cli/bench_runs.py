@@ -126,16 +126,22 @@ def _multiagent_check(s: Settings) -> Settings:
     return s
 
 
+def _check_algos(algos: list[str]) -> None:
+    from sumo_rl_drive.algos import ALGORITHMS
+
+    unknown = [name for name in algos if name not in ALGORITHMS]
+    if unknown:
+        known = ", ".join(ALGORITHMS)
+        raise ConfigError(f"unknown algorithm(s) {', '.join(unknown)}; known: {known}")
+
+
 def _training_check(s: Settings) -> Settings:
     import gymnasium as gym
 
     from sumo_rl_drive.algos import ALGORITHMS
 
     s = {**s, "algos": list(s["algos"] or ALGORITHMS)}
-    unknown = [name for name in s["algos"] if name not in ALGORITHMS]
-    if unknown:
-        known = ", ".join(ALGORITHMS)
-        raise ConfigError(f"unknown algorithm(s) {', '.join(unknown)}; known: {known}")
+    _check_algos(s["algos"])
     try:
         gym.spec(s["env"])
     except gym.error.Error as exc:
@@ -317,10 +323,7 @@ def _profiles_check(s: Settings) -> Settings:
 
     s = {**s, "tasks": list(s["tasks"] or pixel_tasks()), "algos": list(s["algos"] or ALGORITHMS)}
     check_tasks(s["tasks"])
-    unknown = [name for name in s["algos"] if name not in ALGORITHMS]
-    if unknown:
-        known = ", ".join(ALGORITHMS)
-        raise ConfigError(f"unknown algorithm(s) {', '.join(unknown)}; known: {known}")
+    _check_algos(s["algos"])
     bad = [p for p in s["profiles"] if p not in PROFILES]
     if bad:
         raise ConfigError(f"unknown profile(s) {', '.join(bad)}; known: {', '.join(PROFILES)}")
