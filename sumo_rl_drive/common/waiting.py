@@ -66,6 +66,12 @@ class Waiter:
         self._poller = select.poll()
         self._poller.register(conn.fileno(), select.POLLIN | select.POLLHUP | select.POLLERR)
 
+    @property
+    def budget(self) -> float:
+        """How long the next spin polls [s]: ``spin``, or twice the recent waits' average
+        when that is longer, up to ``MAX_SPIN``."""
+        return max(self.spin, min(2.0 * self.mean_wait, MAX_SPIN))
+
     def wait(self, timeout: float | None = None) -> bool:
         """Wait until a message (or the end of the connection) is there; False if
         ``timeout`` [s] passed first (None: no limit)."""
@@ -73,7 +79,7 @@ class Waiter:
         poll = self._poller.poll
         self._waits += 1
         if self.spin > 0.0 and (self.misses < MISSES or self._waits % PROBE == 0):
-            end = start + max(self.spin, min(2.0 * self.mean_wait, MAX_SPIN))
+            end = start + self.budget
             clock = time.perf_counter
             cpu = time.thread_time()
             now = start

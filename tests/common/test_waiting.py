@@ -10,7 +10,7 @@ from multiprocessing.connection import Connection
 
 import pytest
 
-from sumo_rl_drive.common.waiting import MISSES, PROBE, Waiter, usable_cores
+from sumo_rl_drive.common.waiting import MAX_SPIN, MISSES, PROBE, Waiter, usable_cores
 
 # whether a spin catches a message depends on this process getting its core: not beside
 # another test process (make test runs these after the parallel part, alone)
@@ -70,8 +70,10 @@ def test_spins_that_run_out_stop_the_spinning_and_a_caught_message_resets_the_co
 
 
 def test_the_spin_grows_to_twice_the_recent_waits() -> None:
-    """Another process sends a message 1.5 ms after each answer: a 0.3 ms budget runs out at
-    first, then the budget follows the waits and the spins catch the messages."""
+    """Another process answers each request after 1.5 ms of work: the waits it measures are at
+    least that long, so the budget grows from 0.3 ms to at least 2 ms (twice their average),
+    and never past MAX_SPIN. (Whether a given spin then catches its message depends on the
+    cores the machine gives both processes: asserted only for a message already there.)"""
     import subprocess
     import sys
 
@@ -89,17 +91,33 @@ def test_the_spin_grows_to_twice_the_recent_waits() -> None:
     sender = subprocess.Popen([sys.executable, "-c", code], pass_fds=(fd,))
     try:
         waiter = Waiter(ours, spin=0.0003)
-        caught = []
+        assert waiter.budget == pytest.approx(0.0003)
+        budgets = []
         for _ in range(40):
             ours.send_bytes(b"go")
             assert waiter.wait(timeout=5.0)
             assert ours.recv_bytes() == b"x"
-            caught.append(waiter.misses == 0)
-        assert waiter.mean_wait > 0.001
-        assert sum(caught[-10:]) >= 7  # (a few may fail when the machine is busy)
+            budgets.append(waiter.budget)
+        # every wait lasted at least the sender's 1.5 ms: the average of 40 (factor 1/8 each)
+        # is within 0.5 % of that floor or above it
+        assert waiter.mean_wait > 0.0015 * (1 - 0.875**40) - 1e-9
+        assert budgets[-1] >= 2 * 0.0015 * (1 - 0.875**40) - 1e-9
+        assert all(b <= MAX_SPIN for b in budgets)
     finally:
         ours.send_bytes(b"stop")
         sender.wait(timeout=10)
+
+
+def test_a_grown_budget_catches_a_message_that_is_there_and_counts_no_miss() -> None:
+    ours, theirs = _pair()
+    waiter = Waiter(ours, spin=0.0003)
+    waiter.mean_wait = 0.0015  # as after waits of 1.5 ms
+    assert waiter.budget == pytest.approx(0.003)
+    waiter.misses = 3
+    theirs.send_bytes(b"x")
+    assert waiter.wait(timeout=1.0)
+    assert ours.recv_bytes() == b"x"
+    assert waiter.misses == 0
 
 
 def test_a_closed_other_end_wakes_the_waiter() -> None:
@@ -113,8 +131,9 @@ def test_usable_cores_is_at_least_one() -> None:
 
 
 def test_a_spin_that_other_work_on_the_core_starves_counts_as_failed() -> None:
-    """Two busy processes share this process's one core: a spin gets about a third of it, so
-    it counts as failed even though the message came within the budget."""
+    """Three busy processes share this process's one core: a spin gets about a quarter of it,
+    far under MIN_CPU_SHARE, so it counts as failed even though the message came within the
+    budget."""
     import os
     import subprocess
     import sys
@@ -122,7 +141,7 @@ def test_a_spin_that_other_work_on_the_core_starves_counts_as_failed() -> None:
     before = os.sched_getaffinity(0)
     core = min(before)
     hog = f"import os; os.sched_setaffinity(0, {{{core}}})\nwhile True: pass"
-    hogs = [subprocess.Popen([sys.executable, "-c", hog]) for _ in range(2)]
+    hogs = [subprocess.Popen([sys.executable, "-c", hog]) for _ in range(3)]
     try:
         time.sleep(0.3)  # the hogs are running
         os.sched_setaffinity(0, {core})
