@@ -21,3 +21,7 @@ obstacles:
   distance_range: [60.0, 100.0]   # ahead of the ego when placed [m]
   max_active: 1
   remove_behind: 10.0
+view:                       # further ahead than lane keeping's 30 m, so that an obstacle is seen
+  ahead: 50.0               # in time: the baseline, changing lanes once one is within 28 m, hit
+  behind: 10.0              # it or left the lane in 10 of 10 episodes; within 35, 40 or 42 m,
+  side: 30.0                # in none of 10-20 (the thesis's front camera saw further still)

@@ -112,6 +112,18 @@ class ObstacleAvoidanceBaseline(_Base):
 
     TRIGGER = 80.0  # change lanes when the obstacle is this close [m]
     CHANGE_ERROR = 0.35  # lateral error tracked during a change: a gentle manoeuvre [m]
+    VIEW_MARGIN = 5.0  # a teacher limited to a view reacts this far inside its edge [m]
+
+    def __init__(self, trigger: float = TRIGGER) -> None:
+        super().__init__()
+        self.trigger = float(trigger)
+        """change lanes when the obstacle is this close [m]"""
+
+    def limit_to_view(self, ahead: float) -> None:
+        """React only to what an image reaching ``ahead`` [m] shows: the trigger moves to
+        ``VIEW_MARGIN`` inside the view's edge (a DAgger teacher whose labels a pixel student
+        can explain from its image)."""
+        self.trigger = min(self.trigger, max(ahead - self.VIEW_MARGIN, 0.0))
 
     def reset(self, env: Any) -> None:
         super().reset(env)
@@ -131,7 +143,7 @@ class ObstacleAvoidanceBaseline(_Base):
                     self.target_lane = None
             elif lane == self.target_lane and abs(st.offset) < 0.3:
                 self.target_lane = None  # arrived
-        obstacle_ahead = st.front_distance < self.TRIGGER and st.scene.obstacle.any()
+        obstacle_ahead = st.front_distance < self.trigger and st.scene.obstacle.any()
         if self.target_lane is None and lane is not None and obstacle_ahead:
             info = e.road.lane(lane)
             self.target_lane = info.left or info.right

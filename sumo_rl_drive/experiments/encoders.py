@@ -36,6 +36,7 @@ from torch import nn
 
 from sumo_rl_drive.algos import PixelEncoder
 from sumo_rl_drive.envs import env_id
+from sumo_rl_drive.envs.scenario import load_scenario, scenario_path
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.experiments.algo_configs import EncoderSpec
 
@@ -65,9 +66,13 @@ def cache_dir() -> Path:
 
 
 def encoder_key(task: str, spec: EncoderSpec, seed: int) -> str:
-    """The hash of everything that decides the weights (12 hex digits)."""
+    """The hash of everything that decides the weights (12 hex digits): the task's scenario
+    (its view, traffic, obstacles: a changed scenario file pretrains anew), the spec, the
+    seed."""
+    scenario = load_scenario(scenario_path(task), check_network=False).model_dump(mode="json")
     text = json.dumps(
-        {"task": task, "seed": seed, "format": FORMAT, **spec.model_dump()}, sort_keys=True
+        {"task": task, "seed": seed, "format": FORMAT, "scenario": scenario, **spec.model_dump()},
+        sort_keys=True,
     )
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 

@@ -45,22 +45,34 @@ def current_controls(env: Any, channels: Sequence[str]) -> np.ndarray:
 
 
 class BaselineTeacher:
-    """The task's classical controller (:func:`sumo_rl_drive.baselines.make_baseline`)."""
+    """The task's classical controller (:func:`sumo_rl_drive.baselines.make_baseline`),
+    limited to the student's view where the controller can be (``limit_to_view``: the
+    obstacle-avoidance baseline changes lanes once the obstacle is inside the image, not at
+    80 m where the student cannot see why)."""
 
     def __init__(self, task: str) -> None:
         from sumo_rl_drive.baselines import make_baseline
 
         self.task = task
         self.controller = make_baseline(task)
+        self.view_ahead: float | None = None
+        """the student's view ahead [m] the controller was limited to (None: not limited)"""
 
     def reset(self, env: Any) -> None:
         self.controller.reset(env)
+        limit = getattr(self.controller, "limit_to_view", None)
+        if limit is not None:
+            self.view_ahead = float(env.unwrapped.config.view.ahead)
+            limit(self.view_ahead)
 
     def act(self, env: Any, obs: Any) -> np.ndarray:
         return np.asarray(self.controller.act(env), np.float32)
 
     def identity(self) -> dict[str, Any]:
-        return {"kind": BASELINE_TEACHER, "task": self.task}
+        out: dict[str, Any] = {"kind": BASELINE_TEACHER, "task": self.task}
+        if getattr(self.controller, "limit_to_view", None) is not None:
+            out["limited_to_view"] = True
+        return out
 
 
 class RunTeacher:

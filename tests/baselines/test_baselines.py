@@ -39,3 +39,35 @@ def test_baseline_figures(task: str) -> None:
     assert r.mean_reward_per_step >= reward
     assert r.termination_rate <= max_term + 1e-9
     assert r.success_rate >= min_success - 1e-9
+
+
+def test_the_obstacle_baseline_limited_to_its_view_still_avoids_every_obstacle() -> None:
+    """A DAgger teacher for the pixel student reacts only to what the image shows: limited to
+    OA's 50 m view it changes lanes from 45 m, and no episode ends early (28 m, as a 30 m
+    view would allow, ended all 10 of a measurement)."""
+    import gymnasium as gym
+
+    from sumo_rl_drive.baselines import make_baseline
+    from sumo_rl_drive.baselines.tasks import ObstacleAvoidanceBaseline
+    from sumo_rl_drive.envs import env_id
+
+    env = gym.make(env_id("ObstacleAvoidance-v0"))
+    try:
+        baseline = make_baseline("ObstacleAvoidance-v0")
+        assert isinstance(baseline, ObstacleAvoidanceBaseline)
+        assert baseline.trigger == ObstacleAvoidanceBaseline.TRIGGER
+        baseline.limit_to_view(env.unwrapped.config.view.ahead)
+        assert baseline.trigger == env.unwrapped.config.view.ahead - baseline.VIEW_MARGIN == 45.0
+        changes = 0
+        for seed in SEEDS:
+            env.reset(seed=seed)
+            baseline.reset(env)
+            for _ in range(1500):
+                _, _, terminated, truncated, info = env.step(baseline.act(env))
+                assert not terminated, (seed, info)
+                changes += info.get("lane_change", "none") != "none"
+                if truncated:
+                    break
+        assert changes > 0  # obstacles came, and it went round them
+    finally:
+        env.close()

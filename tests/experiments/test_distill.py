@@ -296,3 +296,24 @@ def test_a_privileged_teacher_acts_on_the_privileged_observation(tmp_path: Path)
             obs, *_ = env.step(got)
     finally:
         env.close()
+
+
+def test_the_baseline_teacher_of_obstacle_avoidance_reacts_within_the_students_view() -> None:
+    """Its labels must be explainable from the image: the baseline changes lanes at 80 m, the
+    teacher once the obstacle is 5 m inside the 50 m view; other tasks' teachers keep their
+    controller as it is."""
+    from sumo_rl_drive.baselines.tasks import ObstacleAvoidanceBaseline
+
+    oa = "ObstacleAvoidance-v0"
+    teacher = make_teacher("baseline", oa)
+    assert teacher.identity() == {"kind": "baseline", "task": oa, "limited_to_view": True}
+    env = gym.make(env_id(oa))
+    try:
+        env.reset(seed=0)
+        teacher.reset(env)
+        controller = teacher.controller  # type: ignore[attr-defined]
+        assert isinstance(controller, ObstacleAvoidanceBaseline)
+        assert controller.trigger == 45.0 < ObstacleAvoidanceBaseline.TRIGGER
+    finally:
+        env.close()
+    assert make_teacher("baseline", TASK).identity() == {"kind": "baseline", "task": TASK}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -92,6 +93,27 @@ def test_pretrained_encoder_is_cached_under_its_settings() -> None:
     assert encoder_key("LaneKeepingPixels-v0", SMALL, 1) != first.meta["key"]
     other = SMALL.model_copy(update={"frames": 121})
     assert encoder_key("LaneKeepingPixels-v0", other, 0) != first.meta["key"]
+
+
+def test_a_changed_scenario_file_changes_the_key(tmp_path: Path, monkeypatch: Any) -> None:
+    """The cache must not hand back an encoder of frames an older scenario drew (e.g. OA's
+    view once reached 30 m ahead, now 50 m)."""
+    import shutil
+
+    from sumo_rl_drive.envs.scenario import scenario_path
+
+    task = "ObstacleAvoidance-v0"
+    before = encoder_key(task, SMALL, 0)
+    bundled = scenario_path(task).parent
+    copy = tmp_path / "scenarios"
+    shutil.copytree(bundled, copy)
+    text = (copy / f"{task}.yaml").read_text()
+    (copy / f"{task}.yaml").write_text(text.replace("ahead: 50.0", "ahead: 30.0").replace(
+        "side: 30.0", "side: 20.0"))  # fmt: skip
+    monkeypatch.setenv("SUMO_RL_DRIVE_SCENARIOS", str(copy))
+    assert encoder_key(task, SMALL, 0) != before
+    monkeypatch.setenv("SUMO_RL_DRIVE_SCENARIOS", str(bundled))
+    assert encoder_key(task, SMALL, 0) == before
 
 
 def test_the_cpu_profile_has_a_file_per_pair_and_encodes_every_pixel_task() -> None:

@@ -18,8 +18,9 @@ class ObstacleAvoidanceEnv(TaskEnv):
     Continuous: `Box(-1, 1, (1,))`, the steering. Discrete: `Discrete(5)`, relative increments.
 
     ## Observation
-    `Dict(image=Box(0, 255, (1, 84, 84), uint8), vector=Box(3,))`: the top-down view and
-    steering, velocity [km/h], lateral acceleration [m/s²].
+    `Dict(image=Box(0, 255, (1, 84, 84), uint8), vector=Box(3,))`: the top-down view (50 m
+    ahead, 10 m behind, 30 m to each side: an obstacle is seen from 50 m, in time to change
+    lanes at 70 km/h) and steering, velocity [km/h], lateral acceleration [m/s²].
 
     ## Rewards
     r_lc = (r'_ac + r'_l) / 2: r'_ac = 0 on a lane change, else r_ac(v, v, d) with d the
