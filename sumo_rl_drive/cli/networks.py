@@ -1,5 +1,5 @@
-"""``sumo-rl-drive networks build|render``: the bundled maps built from their plain XML, and their
-overview pictures."""
+"""``sumo-rl-drive networks build|render|import``: the bundled maps built from their plain XML,
+their overview pictures, and maps imported from OpenStreetMap or OpenDRIVE."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_rl_drive.cli.common import console
+from sumo_rl_drive.errors import ConfigError
 
 
 def _cmd_networks_build(args: argparse.Namespace) -> int:
@@ -30,14 +31,66 @@ def _cmd_networks_render(args: argparse.Namespace) -> int:
     return 0
 
 
+def parse_bbox(text: str | None) -> tuple[float, float, float, float] | None:
+    """``--bbox W,S,E,N`` [degrees lon/lat] as four floats (None when not given)."""
+    if text is None:
+        return None
+    parts = text.split(",")
+    try:
+        values = tuple(float(v) for v in parts)
+    except ValueError:
+        values = ()
+    if len(values) != 4:
+        raise ConfigError(f"--bbox {text!r}: give four numbers west,south,east,north (lon/lat)")
+    return values[0], values[1], values[2], values[3]
+
+
+def _cmd_networks_import(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.maps.importer import import_network
+
+    result = import_network(
+        Path(args.file),
+        args.name,
+        Path(args.out),
+        vclass=args.vclass,
+        tls=args.tls,
+        bbox=parse_bbox(args.bbox),
+        overwrite=args.overwrite,
+    )
+    console.print(f"imported {result.source} -> {result.folder}")
+    for path in (*result.plain_xml, result.netccfg, result.net, result.overview):
+        console.print(f"  {path.name}")
+    console.print(
+        f"{result.edges} edges, {result.lanes} lanes, traffic lights: {result.traffic_lights}, "
+        f"for vclass {result.vclass}; netconvert took {result.netconvert_s:.2f} s "
+        f"(import {result.import_s:.2f} s, build {result.build_s:.2f} s)"
+    )
+    # HOOK report.md: sumo_rl_drive.envs.serves (another engineer is writing it) will say which
+    # tasks the imported map serves; until it exists the import writes no report. Imported by
+    # name so the command and mypy work without it; only its own absence is tolerated.
+    import importlib
+
+    try:
+        serves = importlib.import_module("sumo_rl_drive.envs.serves")
+    except ModuleNotFoundError as exc:
+        if exc.name not in ("sumo_rl_drive.envs.serves", "sumo_rl_drive.envs"):
+            raise
+    else:
+        report = serves.write_report(result.net, result.vclass, result.folder / "report.md")
+        console.print(f"  report.md {'' if report is None else report}".rstrip())
+    return 0
+
+
 def add_parser(sub: Any) -> None:
     from sumo_rl_drive.sim import BUNDLED_MAPS
 
     maps = list(BUNDLED_MAPS)
-    net = sub.add_parser("networks", help="build or render the road networks")
+    net = sub.add_parser("networks", help="build, render or import road networks")
     net_sub = net.add_subparsers(dest="action", required=True)
     b = net_sub.add_parser("build", help="netconvert the plain-XML sources into .net.xml")
-    b.add_argument("maps", nargs="*", default=maps, help="map names (default: all)")
+    b.add_argument(
+        "maps", nargs="*", default=maps, help="map names or map folders (default: all bundled)"
+    )
     b.add_argument("--output", help="output folder (default: next to the sources)")
     b.set_defaults(func=_cmd_networks_build)
     r = net_sub.add_parser("render", help="whole-map overview PNGs")
@@ -45,3 +98,19 @@ def add_parser(sub: Any) -> None:
     r.add_argument("--output", default="docs/maps", help="output folder")
     r.add_argument("--dpi", type=int, default=150)
     r.set_defaults(func=_cmd_networks_render)
+    i = net_sub.add_parser(
+        "import", help="an OpenStreetMap or OpenDRIVE file as a map folder (plain XML, net, PNG)"
+    )
+    i.add_argument("file", help="the .osm, .osm.xml, .osm.gz or .xodr file")
+    i.add_argument("--name", required=True, help="map name: letters, digits, _ and -")
+    i.add_argument("--out", default="networks", help="folder that receives NAME/")
+    i.add_argument("--vclass", default="passenger", help="SUMO vehicle class whose roads are kept")
+    i.add_argument(
+        "--tls",
+        choices=("keep", "guess", "none"),
+        default="keep",
+        help="traffic lights: the source's, also netconvert's guesses, or none",
+    )
+    i.add_argument("--bbox", help="OSM only: keep roads within W,S,E,N (degrees lon/lat)")
+    i.add_argument("--overwrite", action="store_true", help="replace an existing NAME folder")
+    i.set_defaults(func=_cmd_networks_import)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 from pathlib import Path
@@ -15,14 +16,20 @@ class MapBuildError(SumoRlDriveError, RuntimeError):
     """netconvert failed on a map's sources."""
 
 
-def build_map(name: str, output_dir: Path | None = None, source_dir: Path | None = None) -> Path:
+def build_map(
+    name: str | Path, output_dir: Path | None = None, source_dir: Path | None = None
+) -> Path:
     """Run netconvert on ``<source_dir>/<name>.netccfg``; returns the written ``.net.xml``.
 
     Args:
-        name: map name, e.g. ``"highway_eight"``.
+        name: map name, e.g. ``"highway_eight"`` (a folder of ``networks/``), or a map folder
+            (a :class:`~pathlib.Path` or a string with a ``/``: ``networks/town`` holds
+            ``town.netccfg``, as ``sumo-rl-drive networks import`` writes it).
         output_dir: where to write ``<name>.net.xml`` (default: next to the sources).
         source_dir: folder holding the plain XML and the ``.netccfg`` (default: the bundled one).
     """
+    if isinstance(name, Path) or "/" in name or os.sep in name:
+        source_dir, name = Path(name), Path(name).name
     src = source_dir or networks_dir() / name
     cfg = src / f"{name}.netccfg"
     if not cfg.is_file():

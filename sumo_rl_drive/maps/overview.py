@@ -15,6 +15,7 @@ import numpy as np
 from sumo_rl_drive.road.polyline import dash_segments, offset_polyline
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim.netfile import read_sumolib_net, resolve_network
+from sumo_rl_drive.sim.permissions import EGO_VCLASS
 
 ROAD = "#4a4a4a"
 JUNCTION = "#5a5a5a"
@@ -42,10 +43,12 @@ def render_overview(
     title: str | None = None,
     dpi: int = 150,
     bbox: tuple[float, float, float, float] | None = None,
+    vclass: str = EGO_VCLASS,
 ) -> Path:
     """Draw ``network`` (a bundled map name or a .net.xml path) to the PNG ``output``.
 
-    ``bbox`` = (xmin, ymin, xmax, ymax) [m] draws a detail instead of the whole map.
+    ``bbox`` = (xmin, ymin, xmax, ymax) [m] draws a detail instead of the whole map. ``vclass``
+    (a SUMO vehicle class) must be admitted by some lane (a race track's lanes admit only vip).
     """
     import matplotlib
 
@@ -54,7 +57,7 @@ def render_overview(
     from matplotlib.patches import Polygon
 
     path = resolve_network(network)
-    SumoRoadMap.from_network(path)  # a broken file: NetworkFileError with SUMO's reason
+    SumoRoadMap.from_network(path, vclass)  # a broken file: NetworkFileError with SUMO's reason
     net = read_sumolib_net(path)
     xmin, ymin, xmax, ymax = bbox or net.getBoundary()
     span = max(xmax - xmin, ymax - ymin)
