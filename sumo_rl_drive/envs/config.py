@@ -13,6 +13,7 @@ from sumo_rl_drive.envs.observations import VECTORS
 from sumo_rl_drive.envs.rewards import REWARDS
 from sumo_rl_drive.render.view import DEFAULT_VIEW, ViewConfig
 from sumo_rl_drive.sim.config import FrontVehicleConfig, ObstacleConfig, TrafficConfig
+from sumo_rl_drive.sim.permissions import EGO_VCLASS, check_vclass
 
 
 class _Frozen(BaseModel):
@@ -149,6 +150,13 @@ class TaskConfig(_Frozen):
 
     name: str = Field(description="task id, e.g. LaneKeeping-v0")
     network: str = Field(description="bundled map name or SUMO network path")
+    vehicle_class: str = Field(
+        default=EGO_VCLASS,
+        description=(
+            "SUMO vehicle class the ego (and every other car of ours) drives as: only lanes it "
+            "may use are road (e.g. vip on a race track, bus, truck)"
+        ),
+    )
     controls: Literal["steer", "throttle", "throttle_steer"] = Field(
         description="channels the agent controls"
     )
@@ -185,6 +193,11 @@ class TaskConfig(_Frozen):
         :meth:`~sumo_rl_drive.sim.engine.SumoEngine.add_ego`, ``twin=False``).
         """
         return self.traffic.empty and not self.front_vehicle.active and not self.obstacles.active
+
+    @field_validator("vehicle_class")
+    @classmethod
+    def _known_class(cls, value: str) -> str:
+        return check_vclass(value)
 
     @field_validator("observation")
     @classmethod

@@ -80,8 +80,9 @@ class TaskSim:
             network=self.net_path,
             isolation=sim_isolation,
             worker_timeout=sim_timeout,
+            vehicle_class=config.vehicle_class,
         )
-        self.road = SumoRoadMap.from_network(self.net_path)
+        self.road = SumoRoadMap.from_network(self.net_path, config.vehicle_class)
         self.action_spec: ActionSpec = make_action(config.controls, action_type)
         if config.observation not in VECTORS:
             raise ValueError(f"unknown observation {config.observation!r}; known: {list(VECTORS)}")

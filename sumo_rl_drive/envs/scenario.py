@@ -17,6 +17,7 @@ from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim.errors import NetworkFileError, UnknownIdError
 from sumo_rl_drive.sim.netfile import resolve_network
+from sumo_rl_drive.sim.permissions import check_vclass
 
 
 class ScenarioError(SumoRlDriveError, ValueError):
@@ -83,19 +84,24 @@ def task_config(
     network: str | os.PathLike[str] | None,
     config: TaskConfig | None,
     unexpected: dict[str, object],
+    vehicle_class: str | None = None,
 ) -> TaskConfig:
     """A task env's configuration: ``config`` as given, else the ``scenario`` file, else the
-    task's bundled file (the network is checked only where ``network`` does not replace it).
+    task's bundled file (the network is checked only where ``network`` does not replace it);
+    ``vehicle_class`` (a SUMO vehicle class) replaces the file's.
 
     Raises:
         TypeError: ``unexpected`` holds constructor arguments the task does not take.
+        ValueError: an unknown vehicle class (SUMO's classes listed).
     """
     if unexpected:
         raise TypeError(f"{task}: unexpected arguments {sorted(unexpected)}")
-    if config is not None:
-        return config
-    path = scenario if scenario is not None else scenario_path(task)
-    return load_scenario(path, check_network=network is None)
+    if config is None:
+        path = scenario if scenario is not None else scenario_path(task)
+        config = load_scenario(path, check_network=network is None and vehicle_class is None)
+    if vehicle_class is not None:
+        config = config.model_copy(update={"vehicle_class": check_vclass(vehicle_class)})
+    return config
 
 
 def _non_finite(data: object, key: str = "") -> list[tuple[str, str]]:
@@ -130,7 +136,7 @@ def _check_network(config: TaskConfig, path: Path) -> None:
 
     try:
         net = resolve_network(config.network)
-        road = SumoRoadMap.from_network(net)
+        road = SumoRoadMap.from_network(net, config.vehicle_class)
     except NetworkFileError as exc:
         raise refuse("network", str(exc)) from None
     lane = config.spawn.lane

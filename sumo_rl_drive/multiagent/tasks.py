@@ -27,6 +27,8 @@ class MultiAgentTaskEnv(MultiAgentDrivingEnv):
         config: a :class:`TaskConfig` instead of a scenario file.
         sim_isolation: "auto", "process" or "inprocess".
         sim_timeout: a worker that does not answer a step within this is replaced [s].
+        vehicle_class: the SUMO vehicle class the cars drive as, replacing the scenario's
+            (default ``passenger``; e.g. ``vip`` on a race track whose lanes admit only it).
     """
 
     TASK: ClassVar[str] = ""
@@ -47,9 +49,10 @@ class MultiAgentTaskEnv(MultiAgentDrivingEnv):
         config: TaskConfig | None = None,
         sim_isolation: Isolation = "auto",
         sim_timeout: float = 10.0,
+        vehicle_class: str | None = None,
         **unexpected: Any,
     ) -> None:
-        config = task_config(self.TASK, scenario, network, config, unexpected)
+        config = task_config(self.TASK, scenario, network, config, unexpected, vehicle_class)
         super().__init__(
             config, n_agents, action_type, render_mode, network, sim_isolation, sim_timeout
         )

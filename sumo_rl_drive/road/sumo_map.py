@@ -5,10 +5,10 @@ indexed for fast queries: every lane-centre segment of every lane (junction lane
 stored in flat numpy arrays and bucketed in a uniform grid, so a query projects a point onto the
 few segments of one grid cell at once (no Python loop over lanes).
 
-The map is the ego's: it holds the lanes SUMO lets the ego's vehicle class (``passenger``,
-``sim/permissions.py``) use, and the connections between them. Sidewalks, cycle lanes, rail
-and bus lanes are not road to it (a car on them is off the road), nor is a junction that joins
-only such lanes.
+The map is the ego's: it holds the lanes SUMO lets the ego's vehicle class (``passenger``
+unless given: ``from_network(net, vclass)``, ``sim/permissions.py``) use, and the connections
+between them. Sidewalks, cycle lanes, rail and bus lanes are not road to it (a car on them is
+off the road), nor is a junction that joins only such lanes.
 """
 
 from __future__ import annotations
@@ -49,9 +49,21 @@ PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than
 _TWO_PI = 2 * math.pi
 
 
-def _usable(lane: object) -> str | None:
+def _usable(lane: object, vclass: str) -> str | None:
     """A sumolib lane's id where the ego's vehicle class may use it, else None."""
-    return str(lane.getID()) if lane.allows(EGO_VCLASS) else None  # type: ignore[attr-defined]
+    return str(lane.getID()) if lane.allows(vclass) else None  # type: ignore[attr-defined]
+
+
+def _classes_allowed(net: object) -> list[str]:
+    """The vehicle classes that some normal lane of a sumolib net admits (most lanes first)."""
+    counts: dict[str, int] = {}
+    for edge in net.getEdges():  # type: ignore[attr-defined]
+        if edge.getFunction() not in ("", "normal"):
+            continue
+        for lane in edge.getLanes():
+            for c in lane.getPermissions():
+                counts[c] = counts.get(c, 0) + 1
+    return sorted(counts, key=lambda c: (-counts[c], c))
 
 
 def _serves_cars(node: object, lanes: Mapping[str, Lane]) -> bool:
@@ -86,8 +98,16 @@ class SumoRoadMap(RoadMap):
     Build with :meth:`from_network` (cached per file). Queries never call SUMO.
     """
 
-    def __init__(self, lanes: dict[str, Lane], junctions: list[FloatArray], source: str) -> None:
+    def __init__(
+        self,
+        lanes: dict[str, Lane],
+        junctions: list[FloatArray],
+        source: str,
+        vclass: str = EGO_VCLASS,
+    ) -> None:
         self.lanes = lanes
+        self.vclass = vclass
+        """the SUMO vehicle class whose lanes the map holds"""
         self.junction_polygons = junctions
         self.source = source
         self._lane_ids = list(lanes)
@@ -110,18 +130,19 @@ class SumoRoadMap(RoadMap):
 
     # ------------------------------------------------------------------ construction
     @classmethod
-    def from_network(cls, network: str | os.PathLike[str]) -> SumoRoadMap:
-        """Read a SUMO network (bundled map name or path); cached per resolved file."""
+    def from_network(cls, network: str | os.PathLike[str], vclass: str = EGO_VCLASS) -> SumoRoadMap:
+        """Read a SUMO network (bundled map name or path) as the lanes ``vclass`` (a SUMO
+        vehicle class) may use; cached per resolved file and class."""
         path = resolve_network(network)
         try:
-            return _cached(str(path), path.stat().st_mtime_ns)
+            return _cached(str(path), path.stat().st_mtime_ns, vclass)
         except NetworkFileError:
             raise
         except READ_ERRORS as exc:  # a broken file: SUMO's own reason where it has one
             raise unreadable_network(path, exc) from exc
 
     @classmethod
-    def read(cls, path: Path) -> SumoRoadMap:
+    def read(cls, path: Path, vclass: str = EGO_VCLASS) -> SumoRoadMap:
         import sumolib
 
         net = sumolib.net.readNet(str(path), withInternal=True)
@@ -134,7 +155,7 @@ class SumoRoadMap(RoadMap):
             markings = str(edge.getParam("markings", "")).lower() not in UNMARKED
             edge_lanes = edge.getLanes()
             for lane in edge_lanes:
-                if not lane.allows(EGO_VCLASS):
+                if not lane.allows(vclass):
                     continue  # a sidewalk, cycle lane, track, bus lane: not for the ego
                 shape = np.asarray(lane.getShape3D(), dtype=np.float64)
                 if shape.shape[1] == 2:
@@ -146,8 +167,8 @@ class SumoRoadMap(RoadMap):
                 straight: tuple[tuple[int, int], str] | None = None
                 for conn in lane.getOutgoing():
                     via = conn.getViaLaneID()
-                    if not conn.getToLane().allows(EGO_VCLASS) or (
-                        via and not net.getLane(via).allows(EGO_VCLASS)
+                    if not conn.getToLane().allows(vclass) or (
+                        via and not net.getLane(via).allows(vclass)
                     ):
                         continue
                     target = via if via else conn.getToLane().getID()
@@ -169,8 +190,10 @@ class SumoRoadMap(RoadMap):
                     "width": float(lane.getWidth()),
                     "internal": internal,
                     "markings": markings,
-                    "left": None if internal or idx + 1 >= n else _usable(edge_lanes[idx + 1]),
-                    "right": None if internal or idx == 0 else _usable(edge_lanes[idx - 1]),
+                    "left": None
+                    if internal or idx + 1 >= n
+                    else _usable(edge_lanes[idx + 1], vclass),
+                    "right": None if internal or idx == 0 else _usable(edge_lanes[idx - 1], vclass),
                     "succ": tuple(sorted(set(succ))),
                     "next": straight[1] if straight else None,
                     "turns": tuple(sorted(set(turns))),
@@ -204,14 +227,21 @@ class SumoRoadMap(RoadMap):
                 prev_straight=prev_straight.get(lid),
                 turnarounds=tuple(t for t in r["turns"] if t in raw),  # type: ignore[attr-defined]
             )
-        if not lanes:
-            raise NetworkFileError(f"{path}: the network has no lanes (no edges to drive on)")
+        if not any(not lane.internal for lane in lanes.values()):
+            allowed = _classes_allowed(net)
+            if not allowed:
+                raise NetworkFileError(f"{path}: the network has no lanes (no edges to drive on)")
+            raise NetworkFileError(
+                f"{path}: no lane admits the vehicle class {vclass!r}; its lanes admit "
+                f"{', '.join(allowed[:6])}{' ...' if len(allowed) > 6 else ''} (give the "
+                f"task's vehicle_class, e.g. vehicle_class: {allowed[0]})"
+            )
         junctions = [
             np.asarray(node.getShape(), dtype=np.float64)[:, :2]
             for node in net.getNodes()
             if len(node.getShape()) >= 3 and _serves_cars(node, lanes)
         ]
-        return cls(lanes, junctions, str(path))
+        return cls(lanes, junctions, str(path), vclass)
 
     def _build_segments(self) -> None:
         p0, p1, lane_no, s0 = [], [], [], []
@@ -566,9 +596,9 @@ def _cumulative(shape: FloatArray) -> FloatArray:
 
 
 @lru_cache(maxsize=8)
-def _cached(path: str, mtime_ns: int) -> SumoRoadMap:
+def _cached(path: str, mtime_ns: int, vclass: str) -> SumoRoadMap:
     del mtime_ns  # part of the cache key only
-    return SumoRoadMap.read(Path(path))
+    return SumoRoadMap.read(Path(path), vclass)
 
 
 def _nearest_loop(

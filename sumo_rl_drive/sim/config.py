@@ -5,7 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from sumo_rl_drive.sim.permissions import EGO_VCLASS, check_vclass
 
 
 class _Frozen(BaseModel):
@@ -56,6 +58,18 @@ class SessionConfig(_Frozen):
         description="workers started in a row to recover one lost command (0: no recovery)",
     )
     extra_args: tuple[str, ...] = Field(default=(), description="further SUMO command-line options")
+    vehicle_class: str = Field(
+        default=EGO_VCLASS,
+        description=(
+            "SUMO vehicle class of every car of the session (egos' twins, traffic, front "
+            "vehicles, obstacles): the lanes, routes and topology are those it may use"
+        ),
+    )
+
+    @field_validator("vehicle_class")
+    @classmethod
+    def _known_class(cls, value: str) -> str:
+        return check_vclass(value)
 
 
 class TrafficConfig(_Frozen):

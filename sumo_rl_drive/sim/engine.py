@@ -25,6 +25,7 @@ from sumo_rl_drive.sim.junctions import JunctionWatch
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery, Neighbours
 from sumo_rl_drive.sim.netfile import check_network_file, sumo_complaint
 from sumo_rl_drive.sim.obstacles import Obstacles
+from sumo_rl_drive.sim.permissions import EGO_VCLASS
 from sumo_rl_drive.sim.protocol import EpisodeCounters, EpisodeSpec
 from sumo_rl_drive.sim.routing import Route, Router
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
@@ -138,10 +139,13 @@ class SumoEngine(EgoTwins):
         except self.api.TraCIException as exc:  # libsumo says "Process Error": ask sumo why
             why = sumo_complaint(sumo_args(config, self.seeds.sumo_seed)) or exc
             raise SumoSessionError(f"SUMO could not load {config.network}: {why}") from exc
-        topology = Topology.read(self.api)
+        topology = Topology.read(self.api, config.vehicle_class)
         if not topology.edges:
             self.close()
-            raise SumoSessionError(f"network {config.network} has no edges")
+            raise SumoSessionError(
+                f"network {config.network} has no edges that the vehicle class "
+                f"{config.vehicle_class!r} may use"
+            )
         self._topology = topology
         self._router = Router(self.api, topology)
         self._traffic = BackgroundTraffic(self.api, topology)
@@ -221,6 +225,10 @@ class SumoEngine(EgoTwins):
         self._empty = False
 
     def _begin_episode(self) -> None:
+        assert self.config is not None
+        if self.config.vehicle_class != EGO_VCLASS:
+            # every car of ours copies DEFAULT_VEHTYPE (sim/vtypes.py): of the session's class
+            self.api.vehicletype.setVehicleClass("DEFAULT_VEHTYPE", self.config.vehicle_class)
         self.counters = EpisodeCounters()
         self.front = {}
         self.obstacles = {}

@@ -27,6 +27,8 @@ class TaskEnv(DrivingEnv):
         sim_timeout: a worker that does not answer a step within this is replaced [s].
         observation: "default" (the task's observation) or "privileged" (its privileged
             vector, a float32 Box, never frame-stacked; see docs/envs.md).
+        vehicle_class: the SUMO vehicle class the cars drive as, replacing the scenario's
+            (default ``passenger``; e.g. ``vip`` on a race track whose lanes admit only it).
     """
 
     TASK: ClassVar[str] = ""
@@ -47,9 +49,10 @@ class TaskEnv(DrivingEnv):
         sim_isolation: Isolation = "auto",
         sim_timeout: float = 10.0,
         observation: str = "default",
+        vehicle_class: str | None = None,
         **unexpected: Any,
     ) -> None:
-        config = task_config(self.TASK, scenario, network, config, unexpected)
+        config = task_config(self.TASK, scenario, network, config, unexpected, vehicle_class)
         super().__init__(
             config, action_type, render_mode, network, sim_isolation, sim_timeout, observation
         )
