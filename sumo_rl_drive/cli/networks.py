@@ -65,19 +65,22 @@ def _cmd_networks_import(args: argparse.Namespace) -> int:
         f"for vclass {result.vclass}; netconvert took {result.netconvert_s:.2f} s "
         f"(import {result.import_s:.2f} s, build {result.build_s:.2f} s)"
     )
-    # HOOK report.md: sumo_rl_drive.envs.serves (another engineer is writing it) will say which
-    # tasks the imported map serves; until it exists the import writes no report. Imported by
-    # name so the command and mypy work without it; only its own absence is tolerated.
-    import importlib
+    from sumo_rl_drive.envs.serves import write_report
 
-    try:
-        serves = importlib.import_module("sumo_rl_drive.envs.serves")
-    except ModuleNotFoundError as exc:
-        if exc.name not in ("sumo_rl_drive.envs.serves", "sumo_rl_drive.envs"):
-            raise
-    else:
-        report = serves.write_report(result.net, result.vclass, result.folder / "report.md")
-        console.print(f"  report.md {'' if report is None else report}".rstrip())
+    summary = write_report(result.net, result.vclass, result.folder / "report.md")
+    console.print(f"  report.md {summary}: which tasks the map serves, and why not")
+    return 0
+
+
+def _cmd_networks_check(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.envs.serves import check_network, render_report
+
+    report = check_network(args.network, args.vclass)
+    text = render_report(report)
+    console.print(text, markup=False, highlight=False, soft_wrap=True)
+    if args.output:
+        Path(args.output).write_text(text)
+        console.print(f"wrote {args.output}")
     return 0
 
 
@@ -114,3 +117,10 @@ def add_parser(sub: Any) -> None:
     i.add_argument("--bbox", help="OSM only: keep roads within W,S,E,N (degrees lon/lat)")
     i.add_argument("--overwrite", action="store_true", help="replace an existing NAME folder")
     i.set_defaults(func=_cmd_networks_import)
+    c = net_sub.add_parser(
+        "check", help="which tasks a network serves (and why not), its lanes, junctions, lights"
+    )
+    c.add_argument("network", help="a bundled map name or a .net.xml path")
+    c.add_argument("--vclass", default="passenger", help="SUMO vehicle class the cars drive as")
+    c.add_argument("--output", help="also write the report (Markdown) to this file")
+    c.set_defaults(func=_cmd_networks_check)

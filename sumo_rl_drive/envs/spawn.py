@@ -110,14 +110,8 @@ def _normal_lanes(road: RoadMap) -> list[str]:
     return sorted(k for k, v in road.lanes.items() if not v.internal)
 
 
-def through_roads(road: RoadMap) -> set[str]:
-    """Roads a car can leave and come back to without turning round: those of a strongly
-    connected part (more than one road) of the road graph without U-turns.
-
-    Dead ends (and the street leading into one), one-way spurs and roads only leading in or
-    out are left out; the road map holds only lanes a car may use, so footways, cycleways and
-    rail never link roads.
-    """
+def road_graph(road: RoadMap) -> dict[str, set[str]]:
+    """Per road, the roads a car can drive onto from it through a junction (no U-turns)."""
     graph: dict[str, set[str]] = {}
     for lane in road.lanes.values():
         if lane.internal:
@@ -135,9 +129,74 @@ def through_roads(road: RoadMap) -> set[str]:
                 todo.extend(nxt.successors)
             elif nxt.road != lane.road:
                 out.add(nxt.road)
+    return graph
+
+
+def through_roads(road: RoadMap) -> set[str]:
+    """Roads a car can leave and come back to without turning round: those of a strongly
+    connected part (more than one road) of the road graph without U-turns.
+
+    Dead ends (and the street leading into one), one-way spurs and roads only leading in or
+    out are left out; the road map holds only lanes a car may use, so footways, cycleways and
+    rail never link roads.
+    """
+    graph = road_graph(road)
     component = strongly_connected({k: tuple(sorted(v)) for k, v in graph.items()})
     sizes = Counter(component.values())
     return {k for k, c in component.items() if sizes[c] > 1}
+
+
+def routable_roads(road: RoadMap, min_length: float, max_length: float) -> set[str]:
+    """Roads from whose start a route of ``min_length``-``max_length`` [m] (the start road and
+    the target road counted whole, as navigation's routes are) leads to another road, by the
+    shortest path over the road graph (junctions' own length left out)."""
+    import heapq
+
+    graph = road_graph(road)
+    length: dict[str, float] = {}
+    for lane in road.lanes.values():
+        if not lane.internal:
+            length[lane.road] = max(length.get(lane.road, 0.0), lane.length)
+    out = set()
+    for start in graph:
+        best = {start: length[start]}
+        heap = [(length[start], start)]
+        while heap:
+            cost, r = heapq.heappop(heap)
+            if cost > max_length:
+                break
+            if cost > best.get(r, math.inf):
+                continue
+            if r != start and cost >= min_length:
+                out.add(start)
+                break
+            for nxt in graph.get(r, ()):
+                c = cost + length[nxt]
+                if c < best.get(nxt, math.inf) and nxt != start:
+                    best[nxt] = c
+                    heapq.heappush(heap, (c, nxt))
+    return out
+
+
+def navigation_spawns(
+    road: RoadMap,
+    spawns: list[tuple[str, float]],
+    min_route: float,
+    max_route: float,
+    where: str,
+) -> list[tuple[str, float]]:
+    """The spawn points from whose road a navigation route of ``min_route``-``max_route`` [m]
+    exists (:func:`routable_roads`); SpawnError naming the range where none does."""
+    ok = routable_roads(road, min_route, max_route)
+    kept = [(lane, s) for lane, s in spawns if road.lane(lane).road in ok]
+    if not kept:
+        starts = sorted({road.lane(lane).road for lane, _ in spawns})
+        raise SpawnError(
+            f"{where}: no start road has a route of {min_route:.0f}-{max_route:.0f} m to "
+            f"another road (navigation's routes count the start and target roads whole; "
+            f"{len(starts)} start roads tried)"
+        )
+    return kept
 
 
 def _rank(road: RoadMap, lane_id: str) -> tuple[int, str]:

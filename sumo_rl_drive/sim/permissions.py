@@ -15,6 +15,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
+from sumo_rl_drive.errors import ConfigError
+
 EGO_VCLASS = "passenger"  # SUMO's vehicle class of DEFAULT_VEHTYPE, which all our cars copy
 
 VEHICLE_CLASSES = (
@@ -28,9 +30,9 @@ VEHICLE_CLASSES = (
 
 
 def check_vclass(vclass: str) -> str:
-    """``vclass`` if SUMO knows it, else a ValueError that lists the classes."""
+    """``vclass`` if SUMO knows it, else a ConfigError (a ValueError) listing the classes."""
     if vclass not in VEHICLE_CLASSES:
-        raise ValueError(
+        raise ConfigError(
             f"unknown vehicle class {vclass!r}; SUMO's classes: {', '.join(VEHICLE_CLASSES)}"
         )
     return vclass

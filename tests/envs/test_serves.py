@@ -1,0 +1,103 @@
+"""The network report (``networks check``, ``report.md``): each task it refuses is refused when
+its env is built, with exactly the report's reason; each task it serves builds and steps."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import sumo
+
+from sumo_rl_drive.cli import main
+from sumo_rl_drive.envs import ENVS, env_id
+from sumo_rl_drive.envs.serves import bundled_tasks, check_network, render_report
+from sumo_rl_drive.errors import SumoRlDriveError
+from sumo_rl_drive.multiagent import MULTIAGENT_ENVS, parallel_env
+from tests.helpers.networks import build
+
+RACE_TRACK = Path(os.path.dirname(sumo.__file__)) / "tools/game/racing/spreewaldring.net.xml"
+
+
+def _build(task: str, net: Path | str, vclass: str) -> Any:
+    if task in MULTIAGENT_ENVS:
+        return parallel_env(task, n_agents=2, network=net, vehicle_class=vclass)
+    return gym.make(env_id(task), network=net, vehicle_class=vclass)
+
+
+def _agrees(net: Path | str, vclass: str, steps: int = 20) -> dict[str, bool]:
+    report = check_network(net, vclass)
+    assert {v.task for v in report.verdicts} == set(ENVS) | set(MULTIAGENT_ENVS)
+    for v in report.verdicts:
+        if v.serves:
+            env = _build(v.task, net, vclass)
+            try:
+                if v.task in MULTIAGENT_ENVS:
+                    env.reset(seed=0)
+                    for _ in range(steps):
+                        env.step({a: env.action_space(a).sample() * 0 for a in env.agents})
+                else:
+                    env.reset(seed=0)
+                    for _ in range(steps):
+                        _, _, term, trunc, _ = env.step(np.zeros(env.action_space.shape,
+                                                                 np.float32))  # fmt: skip
+                        if term or trunc:
+                            env.reset()
+            finally:
+                env.close()
+        else:
+            with pytest.raises(SumoRlDriveError) as refused:
+                _build(v.task, net, vclass)
+            assert str(refused.value) == v.reason, v.task
+            assert v.fix
+    return {v.task: v.serves for v in report.verdicts}
+
+
+def test_every_bundled_task_is_checked() -> None:
+    assert bundled_tasks() == sorted(set(ENVS) | set(MULTIAGENT_ENVS))
+
+
+def test_rural_junctions_serves_all_but_the_cruise_tasks_which_are_refused_as_reported() -> None:
+    served = _agrees("rural_junctions", "passenger")
+    assert {t for t, ok in served.items() if not ok} == {
+        "CruiseControl-v0", "AdaptiveCruiseControl-v0"}  # fmt: skip
+    report = check_network("rural_junctions")
+    assert report.facts is not None and report.facts.junctions == 20
+    assert report.facts.through_roads == report.facts.roads == 60
+    assert report.facts.dead_ends == () and report.facts.traffic_lights == 0
+    text = render_report(report)
+    assert "| CruiseControl-v0 | no | network rural_junctions.net.xml: no straight road long " \
+        "enough for this task: the longest is 301 m" in text  # fmt: skip
+    assert "a straight road of at least 1600 m" in text
+
+
+def test_the_race_track_serves_nothing_as_a_passenger_car_and_most_tasks_as_a_vip() -> None:
+    passenger = check_network(RACE_TRACK)
+    assert passenger.facts is None and "its lanes admit vip" in (passenger.error or "")
+    assert not any(v.serves for v in passenger.verdicts)
+    with pytest.raises(SumoRlDriveError) as refused:
+        gym.make(env_id("LaneKeeping-v0"), network=RACE_TRACK)
+    assert str(refused.value) == passenger.verdicts[0].reason
+    served = _agrees(RACE_TRACK, "vip")
+    assert not served["CruiseControl-v0"] and served["LaneKeeping-v0"]
+    assert served["Navigation-v0"]
+
+
+def test_a_road_leaving_the_map_at_both_ends_is_refused_for_navigation(tmp_path: Path) -> None:
+    net = build("osm_long_road", tmp_path)
+    served = _agrees(net, "passenger", steps=5)
+    assert not served["Navigation-v0"] and not served["AdaptiveNavigation-v0"]
+    assert served["CruiseControl-v0"]
+
+
+def test_cli_check_prints_and_writes_the_report(tmp_path: Path, capsys: Any) -> None:
+    out = tmp_path / "report.md"
+    assert main(["networks", "check", "rural_junctions", "--output", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "| LaneKeeping-v0 | yes |" in printed
+    assert out.read_text() == render_report(check_network("rural_junctions"))
+    assert main(["networks", "check", "rural_junctions", "--vclass", "car"]) == 2
+    assert "unknown vehicle class 'car'" in capsys.readouterr().out
