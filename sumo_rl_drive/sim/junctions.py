@@ -15,6 +15,7 @@ junction the view keeps what held when the ego entered (``entered_with_right_of_
 
 from __future__ import annotations
 
+import gzip
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -150,25 +151,27 @@ def _read(net_file: str) -> JunctionLogic:
     foes: dict[str, tuple[int, ...]] = {}
     lanes: dict[str, tuple[str, ...]] = {}
     chain: dict[str, str] = {}  # internal lane -> the next internal lane of its passage
-    for _, el in ET.iterparse(net_file):
-        if el.tag == "connection":
-            src, via = el.get("from", ""), el.get("via")
-            if src.startswith(":") and via:
-                chain[f"{src}_{el.get('fromLane')}"] = via
-        elif el.tag == "junction" and el.get("type") != "internal":
-            jid = el.get("id", "")
-            internal = (el.get("intLanes") or "").split()
-            requests = sorted(
-                (int(r.get("index", "0")), r.get("response", ""), r.get("foes", ""))
-                for r in el.iter("request")
-            )
-            if requests and len(requests) == len(internal):
-                response[jid] = tuple(int(r[1] or "0", 2) for r in requests)
-                foes[jid] = tuple(int(r[2] or "0", 2) for r in requests)
-                for i, lane in enumerate(internal):
-                    link_of[lane] = (jid, i)
-                lanes[jid] = (*(el.get("incLanes") or "").split(), *internal)
-            el.clear()
+    opened = gzip.open(net_file) if net_file.endswith(".gz") else open(net_file, "rb")  # noqa: SIM115
+    with opened as stream:  # a .net.xml.gz as well
+        for _, el in ET.iterparse(stream):
+            if el.tag == "connection":
+                src, via = el.get("from", ""), el.get("via")
+                if src.startswith(":") and via:
+                    chain[f"{src}_{el.get('fromLane')}"] = via
+            elif el.tag == "junction" and el.get("type") != "internal":
+                jid = el.get("id", "")
+                internal = (el.get("intLanes") or "").split()
+                requests = sorted(
+                    (int(r.get("index", "0")), r.get("response", ""), r.get("foes", ""))
+                    for r in el.iter("request")
+                )
+                if requests and len(requests) == len(internal):
+                    response[jid] = tuple(int(r[1] or "0", 2) for r in requests)
+                    foes[jid] = tuple(int(r[2] or "0", 2) for r in requests)
+                    for i, lane in enumerate(internal):
+                        link_of[lane] = (jid, i)
+                    lanes[jid] = (*(el.get("incLanes") or "").split(), *internal)
+                el.clear()
     # the first lane of a passage with an internal junction names the same link as the lane
     # the logic lists (its continuation)
     for first, nxt in chain.items():

@@ -226,3 +226,17 @@ def test_twin_stays_on_the_connection_it_drives(staged: tuple[SumoEngine, Juncti
             assert api.vehicle.getLaneID("ego") in own, (link, s)
             assert link.to_edge in api.vehicle.getRoute("ego"), (link, s)
         api.vehicle.remove("ego")
+
+
+def test_the_logic_of_a_gzipped_network_is_the_same(tmp_path: Path) -> None:
+    """A ``.net.xml.gz`` (SUMO's fkk_in ships one) is read as the plain file."""
+    import gzip
+    import shutil
+
+    plain = resolve_network("rural_junctions")
+    packed = tmp_path / "rural_junctions.net.xml.gz"
+    with open(plain, "rb") as src, gzip.open(packed, "wb") as dst:
+        shutil.copyfileobj(src, dst)
+    a, b = JunctionLogic.read(plain), JunctionLogic.read(packed)
+    assert a.link_of and a.link_of == b.link_of and a.response == b.response
+    assert a.foes == b.foes
