@@ -189,10 +189,13 @@ class NavigationBaseline(_Base):
         start = e.ego.last_lane
         arrived = start if start and road.lane(start).road == plan.steps[0].edge else None
         for i, step in enumerate(plan.steps):
-            n = len(e.navigator.topo.edges[step.edge].lanes)
-            allowed = sorted(step.lanes) if i + 1 < len(plan.steps) else [0]
+            # the car lanes' indexes (a sidewalk or bus lane may be lane 0 of a real street)
+            car = sorted(road.lane(k).index for k in e.navigator.topo.edges[step.edge].lanes)
+            last = i + 1 == len(plan.steps)
+            allowed = [k for k in step.lanes if k in car] if not last else []
+            allowed = sorted(allowed) or car[:1]  # the target: the rightmost car lane
             current = road.lane(arrived).index if arrived else allowed[0]
-            idx = min(min(allowed, key=lambda k: (abs(k - current), k)), n - 1)
+            idx = min(allowed, key=lambda k: (abs(k - current), k))
             lane = f"{step.edge}_{idx}"
             parts.append(self._edge_path(road, arrived or lane, lane))
             if i + 1 < len(plan.steps):

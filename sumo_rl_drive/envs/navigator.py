@@ -49,11 +49,15 @@ class Navigator:
 
     def new_route(self, engine: EngineCommands, start_edge: str, rng: np.random.Generator) -> Route:
         """A random route from ``start_edge`` whose length is within the configured range
-        (the ego's SUMO twin gets it with the episode: ``CarSpec.route``)."""
+        (the ego's SUMO twin gets it with the episode: ``CarSpec.route``): to an edge of the
+        start's strongly connected part, or, from a road that enters the map (no such part),
+        to one that leaves it."""
         cfg = self.config
         pool = [e for e in self.topo.edges if self.topo.same_component(start_edge, e)]
         pool.sort()
-        if len(pool) < 2:
+        if len(pool) < 2:  # a start on a road entering the map: to a road that leaves it
+            pool = self.topo.reachable_exits(start_edge)
+        if not any(e != start_edge for e in pool):
             raise RouteNotFoundError(
                 f"no target reachable from edge {start_edge!r}: navigation needs a network "
                 "where routes with junctions exist"

@@ -3,7 +3,9 @@ when the scenario's lane is not in it.
 
 Spawn points lie on lanes the ego's vehicle class may use (the road map holds no others) and
 never inside a junction; ``anywhere`` spawns (navigation) also keep off dead ends and roads a
-car could not come back to (:func:`through_roads`).
+car could not come back to (:func:`through_roads`), or, on a map without such roads (a
+junction whose roads all leave the map), start on the roads that enter it
+(:func:`entry_exit_roads`).
 """
 
 from __future__ import annotations
@@ -146,13 +148,25 @@ def through_roads(road: RoadMap) -> set[str]:
     return {k for k, c in component.items() if sizes[c] > 1}
 
 
+def entry_exit_roads(road: RoadMap) -> tuple[set[str], set[str]]:
+    """Roads onto which no road leads (they enter the map, or leave a dead end) and roads
+    that lead onto none (they leave the map, or end in a dead end)."""
+    graph = road_graph(road)
+    reached = {n for outs in graph.values() for n in outs}
+    return {r for r in graph if r not in reached}, {r for r, outs in graph.items() if not outs}
+
+
 def routable_roads(road: RoadMap, min_length: float, max_length: float) -> set[str]:
     """Roads from whose start a route of ``min_length``-``max_length`` [m] (the start road and
-    the target road counted whole, as navigation's routes are) leads to another road, by the
-    shortest path over the road graph (junctions' own length left out)."""
+    the target road counted whole, as navigation's routes are) leads to a target, by the
+    shortest path over the road graph (junctions' own length left out). Targets are, as the
+    navigator draws them: from a through road (:func:`through_roads`) another through road,
+    from an entry road a road that leaves the map (:func:`entry_exit_roads`)."""
     import heapq
 
     graph = road_graph(road)
+    through = through_roads(road)
+    _, exits = entry_exit_roads(road)
     length: dict[str, float] = {}
     for lane in road.lanes.values():
         if not lane.internal:
@@ -167,7 +181,7 @@ def routable_roads(road: RoadMap, min_length: float, max_length: float) -> set[s
                 break
             if cost > best.get(r, math.inf):
                 continue
-            if r != start and cost >= min_length:
+            if r != start and cost >= min_length and r in (through if start in through else exits):
                 out.add(start)
                 break
             for nxt in graph.get(r, ()):
@@ -234,18 +248,18 @@ def resolve_spawns(
     spawn to another road).
     """
     if config.mode == "anywhere":
+        least = max(config.min_length, config.offset + 10.0)
         through = through_roads(road)
-        lanes = [
-            k
-            for k in _normal_lanes(road)
-            if road.lane(k).length >= max(config.min_length, config.offset + 10.0)
-            and road.lane(k).road in through
-        ]
+        long_lanes = [k for k in _normal_lanes(road) if road.lane(k).length >= least]
+        lanes = [k for k in long_lanes if road.lane(k).road in through]
+        if not lanes:  # no loop of roads: start where roads enter the map
+            entries, _ = entry_exit_roads(road)
+            lanes = [k for k in long_lanes if road.lane(k).road in entries]
         if not lanes:
             raise SpawnError(
-                f"{where}: no lane is at least {max(config.min_length, config.offset + 10):.0f} m"
-                " long to start on, on a road a car can drive on from and come back to (not a"
-                " dead end, footway, cycleway or rail)"
+                f"{where}: no lane is at least {least:.0f} m long to start on, on a road a car "
+                "can drive on from and come back to, or on a road that enters the map (not a "
+                "footway, cycleway or rail)"
             )
         return [(k, config.offset) for k in lanes]
     lane = config.lane

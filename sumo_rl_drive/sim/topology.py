@@ -156,6 +156,23 @@ class Topology:
             )
         )
 
+    def reachable_exits(self, from_edge: str) -> list[str]:
+        """Edges that lead nowhere (roads leaving the map, or into a dead end) and can be
+        reached from ``from_edge``, U-turns excluded; sorted."""
+        seen = {from_edge}
+        todo = [from_edge]
+        exits = []
+        while todo:
+            e = todo.pop()
+            nxt = self.choices(e)
+            if not nxt and e != from_edge:
+                exits.append(e)
+            for n in nxt:
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        return sorted(exits)
+
     def same_component(self, a: str, b: str) -> bool:
         """Whether each edge can be reached from the other."""
         return self.component.get(a, -1) == self.component.get(b, -2)

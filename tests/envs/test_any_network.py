@@ -35,15 +35,18 @@ CRUISE = ("CruiseControl-v0", "AdaptiveCruiseControl-v0")
 NO_LONG_STRAIGHT = (
     r"no straight road long enough for this task: the longest is \d+ m .*needs 1600 m"
 )
-NO_THROUGH_ROAD = r"on a road a car can drive on from and come back to \(not a dead end"
+NO_THROUGH_ROAD = (
+    r"on a road a car can drive on from and come back to, or on a road that enters the map"
+    r"|no start road has a route of \d+-\d+ m"
+)
 
 
 def refusal(net: str, task: str) -> str | None:
     """The reason ``task`` is refused on ``net`` (a regex), or None where it runs."""
     if task in CRUISE and net != "osm_long_road":
         return NO_LONG_STRAIGHT  # town blocks and grid streets are 200-600 m long
-    if task in NAVIGATION and net == "osm_long_road":
-        return NO_THROUGH_ROAD  # a road with a dead end at each end: no route comes back
+    # (navigation on the country road, whose ends leave the map: from an end to a road that
+    # leaves the map, as the navigator routes where no road comes back)
     return None
 
 

@@ -86,11 +86,19 @@ def test_the_race_track_serves_nothing_as_a_passenger_car_and_most_tasks_as_a_vi
     assert served["Navigation-v0"]
 
 
-def test_a_road_leaving_the_map_at_both_ends_is_refused_for_navigation(tmp_path: Path) -> None:
-    net = build("osm_long_road", tmp_path)
-    served = _agrees(net, "passenger", steps=5)
-    assert not served["Navigation-v0"] and not served["AdaptiveNavigation-v0"]
-    assert served["CruiseControl-v0"]
+def test_maps_whose_roads_leave_the_area_serve_navigation_from_entries_to_exits(
+    tmp_path: Path,
+) -> None:
+    """SUMO's fkk_in (one junction of Ingolstadt, every road leaving the map; formerly refused
+    for navigation) and a 2.4 km country road with both ends leaving the map: no road comes
+    back, so navigation starts on a road entering the map and ends on one leaving it."""
+    fkk_in = Path(os.path.dirname(sumo.__file__)) / "tools/game/fkk_in/ingolstadt.net.xml.gz"
+    for net in (fkk_in, build("osm_long_road", tmp_path)):
+        report = check_network(net)
+        assert report.facts is not None and report.facts.through_roads == 0
+        served = _agrees(net, "passenger", steps=20)
+        assert served["Navigation-v0"] and served["AdaptiveNavigation-v0"], net
+        assert served["MultiAgentAdaptiveNavigation-v0"]
 
 
 def test_cli_check_prints_and_writes_the_report(tmp_path: Path, capsys: Any) -> None:

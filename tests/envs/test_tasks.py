@@ -249,19 +249,40 @@ def test_a_network_that_cannot_serve_the_task(grid_net: Path) -> None:
         gym.make("sumo_rl_drive/CruiseControl-v0", network=str(grid_net))
 
 
-def test_navigation_needs_junctions(tmp_path: Path) -> None:
-    out = tmp_path / "line.net.xml"
+def _line(tmp_path: Path, nodes: int) -> Path:
+    out = tmp_path / f"line{nodes}.net.xml"
     subprocess.run(
         [
-            str(sumo_binary("netgenerate")), "--grid", "--grid.x-number", "3",
+            str(sumo_binary("netgenerate")), "--grid", "--grid.x-number", str(nodes),
             "--grid.y-number", "1", "--grid.length", "300", "--no-turnarounds",
             "--offset.disable-normalization", "-o", str(out),
         ],
         check=True, capture_output=True,
     )  # fmt: skip
-    # a road with two dead ends: nowhere to start that a car can leave and come back to
-    with pytest.raises(SpawnError, match="a road a car can drive on from and come back to"):
-        gym.make("sumo_rl_drive/Navigation-v0", network=str(out))
+    return out
+
+
+def test_navigation_on_roads_that_leave_the_map_goes_from_an_entry_to_an_exit(
+    tmp_path: Path,
+) -> None:
+    """A straight road of two 300 m edges per direction, both ends leaving the map: no road
+    comes back, so the car starts on an edge the map is entered by and drives to one it is
+    left by (600 m); one edge per direction leaves no route to another road: refused."""
+    env = gym.make("sumo_rl_drive/Navigation-v0", network=str(_line(tmp_path, 3)))
+    try:
+        core = env.unwrapped
+        topo_roads = {core.road.lane(k).road for k, _ in core.spawns}
+        for seed in range(3):
+            env.reset(seed=seed)
+            route = core.navigator.plan.route.edges
+            assert route[0] in topo_roads and len(route) == 2
+            assert not core.navigator.topo.choices(route[-1])  # it leaves the map
+            for _ in range(50):
+                env.step(np.zeros(2, np.float32))
+    finally:
+        env.close()
+    with pytest.raises(SpawnError, match="no start road has a route of 300-1200 m"):
+        gym.make("sumo_rl_drive/Navigation-v0", network=str(_line(tmp_path, 2)))
 
 
 def test_spawn_option() -> None:
