@@ -6,11 +6,11 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable, Sequence
 
-from sumo_rl_drive.cli import bench, demo, networks, record, report, study, train, zoo
+from sumo_rl_drive.cli import bench, demo, networks, record, report, scenario, study, train, zoo
 from sumo_rl_drive.cli.common import console
 from sumo_rl_drive.errors import SumoRlDriveError, one_line
 
-GROUPS = (networks, bench, train, study, report, zoo, record, demo)
+GROUPS = (networks, scenario, bench, train, study, report, zoo, record, demo)
 """The command groups, in the order ``--help`` lists them."""
 
 
