@@ -1,5 +1,6 @@
-"""``sumo-rl-drive scenario new|check``: a task's scenario file with every key commented, and
-what the env would refuse in one (with file, key and reason) plus warnings."""
+"""``sumo-rl-drive scenario new|check|preview``: a task's scenario file with every key
+commented; what the env would refuse in one (with file, key and reason) plus warnings; a
+picture of it before training."""
 
 from __future__ import annotations
 
@@ -44,6 +45,14 @@ def _cmd_scenario_check(args: argparse.Namespace) -> int:
     return 2 if result.errors else 0
 
 
+def _cmd_scenario_preview(args: argparse.Namespace) -> int:
+    from sumo_rl_drive.tools.scenario_preview import preview
+
+    out = preview(args.file, args.out)
+    console.print(f"wrote {out}")
+    return 0
+
+
 def add_parser(sub: Any) -> None:
     sc = sub.add_parser("scenario", help="write a commented scenario file, or check one")
     sc_sub = sc.add_subparsers(dest="action", required=True)
@@ -57,3 +66,9 @@ def add_parser(sub: Any) -> None:
     c = sc_sub.add_parser("check", help="what the env would refuse in a scenario, and warnings")
     c.add_argument("file", help="the scenario file (.yaml)")
     c.set_defaults(func=_cmd_scenario_check)
+    p = sc_sub.add_parser(
+        "preview", help="draw the map, spawn points, sample routes and the first observation"
+    )
+    p.add_argument("file", help="the scenario file (.yaml)")
+    p.add_argument("--out", required=True, help="the PNG to write")
+    p.set_defaults(func=_cmd_scenario_preview)

@@ -90,6 +90,14 @@ def render_overview(
     return output
 
 
+def draw_network(ax: Any, net: Any, span: float) -> None:
+    """Draw a sumolib ``net`` onto the matplotlib axes ``ax`` as the overview does (``span``:
+    the drawn extent [m], which the line widths follow)."""
+    from matplotlib.patches import Polygon
+
+    _draw(ax, net, _Layers.of(net), span, Polygon)
+
+
 class _Layers:
     """Edges split into ground level and elevated."""
 
