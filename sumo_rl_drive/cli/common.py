@@ -59,4 +59,5 @@ def run_spec_of(args: Any) -> Any:
         sim_isolation=args.sim_isolation,
         agents=args.agents,
         observation=args.observation,
+        scenario=getattr(args, "scenario", None),
     )

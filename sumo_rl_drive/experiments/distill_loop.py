@@ -70,7 +70,9 @@ class Distiller:
         import torch as th
 
         run, distill, paths = self.run, self.distill, self.paths
-        env = make_train_env(run.task, self.config.action_type, 1, run.sim_isolation)
+        env = make_train_env(
+            run.task, self.config.action_type, 1, run.sim_isolation, scenario=run.scenario
+        )
         eval_env: Any = None
         try:
             if state is None:
@@ -97,7 +99,8 @@ class Distiller:
             # the training env holds this process's SUMO, the evaluation env goes elsewhere
             collect_env = env.envs[0]
             collect_env.reset(seed=run.seed)
-            eval_env = make_eval_env(run.task, self.config.action_type, in_worker=None)
+            extra = {} if run.scenario is None else {"scenario": run.scenario}
+            eval_env = make_eval_env(run.task, self.config.action_type, in_worker=None, **extra)
             labels = iteration * distill.labels
             if iteration < distill.iterations:
                 self._log_open()
@@ -253,7 +256,7 @@ class Distiller:
         if isinstance(self.teacher, BaselineTeacher):
             baseline = teacher_eval.summary()
         elif run.baseline:
-            baseline = evaluate_baseline(run.task, self.seeds).summary()
+            baseline = evaluate_baseline(run.task, self.seeds, run.scenario).summary()
         result = RunResult(
             task=run.task,
             algo=run.algo,

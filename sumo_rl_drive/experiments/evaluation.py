@@ -10,6 +10,7 @@ counts as a success, not as a termination.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
@@ -190,11 +191,15 @@ def evaluate_model(
             env.close()
 
 
-def evaluate_baseline(task: str, seeds: Sequence[int] = EVAL_SEEDS) -> EvalResult:
-    """The task's classical reference controller on the same fixed-seed episodes."""
+def evaluate_baseline(
+    task: str, seeds: Sequence[int] = EVAL_SEEDS, scenario: str | os.PathLike[str] | None = None
+) -> EvalResult:
+    """The task's classical reference controller on the same fixed-seed episodes (of
+    ``scenario`` where a file replaces the task's own)."""
     from sumo_rl_drive.baselines import make_baseline
 
-    env = gym.make(env_id(task))
+    extra: dict[str, Any] = {} if scenario is None else {"scenario": scenario}
+    env = gym.make(env_id(task), **extra)
     baseline = make_baseline(task)
     try:
         return run_episodes(

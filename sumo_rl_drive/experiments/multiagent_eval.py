@@ -109,6 +109,8 @@ def train_and_eval_envs(
     VecEnv (one slot per car), the evaluation env (the same task and number of cars) and the
     evaluation of a model on it (every car's episode counts)."""
     kwargs = {"n_agents": spec.agents, "action_type": action_type}
+    if spec.scenario is not None:
+        kwargs["scenario"] = spec.scenario
     train = ParameterSharingVecEnv(
         parallel_env(spec.task, sim_isolation=spec.sim_isolation, **kwargs), seed=spec.seed
     )
@@ -118,7 +120,8 @@ def train_and_eval_envs(
 
 def baseline_of(spec: Any, seeds: Sequence[int]) -> EvalResult:
     """The baseline controllers driving every car of a run's task on its evaluation seeds."""
-    env = parallel_env(spec.task, n_agents=spec.agents)
+    extra = {} if spec.scenario is None else {"scenario": spec.scenario}
+    env = parallel_env(spec.task, n_agents=spec.agents, **extra)
     try:
         return evaluate_multiagent_baseline(env, seeds).result
     finally:

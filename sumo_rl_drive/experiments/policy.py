@@ -36,9 +36,17 @@ class RunPolicy:
     """What the policy observes: the task's own observation or ``"privileged"`` (the env's
     ``observation=`` argument; :meth:`env_kwargs`)."""
 
+    scenario: str | None = None
+    """The scenario file the run trained on, where one replaced the task's own."""
+
     def env_kwargs(self) -> dict[str, Any]:
         """The arguments of ``gym.make`` beside the action type that the policy's env needs."""
-        return {} if self.observation == "default" else {"observation": self.observation}
+        out: dict[str, Any] = {}
+        if self.observation != "default":
+            out["observation"] = self.observation
+        if self.scenario is not None:
+            out["scenario"] = self.scenario
+        return out
 
     def act_fn(self) -> Callable[[Any], Any]:
         """``act(obs) -> action`` for one env of the task with :attr:`action_type`."""
@@ -109,6 +117,7 @@ def load_run_policy(
         model=model,
         normalizer=normalizer,
         observation=run.get("observation", "default"),
+        scenario=run.get("scenario"),
     )
 
 

@@ -78,6 +78,7 @@ def make_train_env(
     n_envs: int,
     sim_isolation: Isolation = "auto",
     observation: str = "default",
+    scenario: str | None = None,
 ) -> Any:
     """The training VecEnv: one env in this process, or ``n_envs`` made by
     :func:`~sumo_rl_drive.vector.batched.make_vec_env` (a block of envs in this process and
@@ -88,7 +89,7 @@ def make_train_env(
 
     from sumo_rl_drive.vector.batched import make_vec_env
 
-    kwargs = env_kwargs(observation)
+    kwargs = env_kwargs(observation, scenario)
     if n_envs == 1:
         return DummyVecEnv([_make_env_fn(task, action_type, sim_isolation, **kwargs)])
     return make_vec_env(
@@ -248,10 +249,18 @@ def _train(
         env, eval_env, evaluate = ma.train_and_eval_envs(spec, config.action_type, seeds)
     else:
         env = make_train_env(
-            spec.task, config.action_type, spec.n_envs, spec.sim_isolation, spec.observation
+            spec.task,
+            config.action_type,
+            spec.n_envs,
+            spec.sim_isolation,
+            spec.observation,
+            spec.scenario,
         )
         eval_env = make_eval_env(
-            spec.task, config.action_type, in_worker=None, **env_kwargs(spec.observation)
+            spec.task,
+            config.action_type,
+            in_worker=None,
+            **env_kwargs(spec.observation, spec.scenario),
         )
 
         def evaluate(m: Any) -> EvalResult:
@@ -312,7 +321,7 @@ def _train(
 
         baseline = ma.baseline_of(spec, seeds)
     elif spec.baseline:
-        baseline = evaluate_baseline(spec.task, seeds)
+        baseline = evaluate_baseline(spec.task, seeds, spec.scenario)
     return _write_result(paths, spec, wall, baseline)
 
 

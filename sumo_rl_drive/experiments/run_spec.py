@@ -133,6 +133,14 @@ class RunSpec(BaseModel):
         ),
     )
 
+    scenario: str | None = Field(
+        default=None,
+        description=(
+            "a scenario file replacing the task's own (e.g. from `sumo-rl-drive scenario new` "
+            "for an imported map): the absolute path, checked to load as the task's scenario"
+        ),
+    )
+
     agents: PositiveInt | None = Field(
         default=None,
         description=(
@@ -148,6 +156,27 @@ class RunSpec(BaseModel):
             known = ", ".join([*ENVS, *MULTIAGENT_ENVS])
             raise ValueError(f"unknown task {value!r}; known tasks: {known}")
         return value
+
+    @field_validator("scenario")
+    @classmethod
+    def _check_scenario(cls, value: str | None) -> str | None:
+        if value is None:
+            return None
+        from sumo_rl_drive.envs.scenario import load_scenario
+
+        path = Path(value).expanduser().resolve()
+        load_scenario(path)  # a missing or invalid file: ScenarioError with file, key, reason
+        return str(path)
+
+    @model_validator(mode="after")
+    def _scenario_of_the_task(self) -> RunSpec:
+        if self.scenario is not None:
+            from sumo_rl_drive.envs.scenario import load_scenario
+
+            name = load_scenario(self.scenario, check_network=False).name
+            if name != self.task:
+                raise ValueError(f"scenario {self.scenario} is {name}'s, not {self.task}'s")
+        return self
 
     @model_validator(mode="after")
     def _check_agents(self) -> RunSpec:
@@ -250,9 +279,12 @@ def parse_overrides(texts: Sequence[str]) -> dict[str, Any]:
     return merged
 
 
-def env_kwargs(observation: str) -> dict[str, Any]:
-    """The env arguments of a run's ``observation`` (none for the default)."""
-    return {} if observation == "default" else {"observation": observation}
+def env_kwargs(observation: str, scenario: str | None = None) -> dict[str, Any]:
+    """The env arguments of a run's ``observation`` and ``scenario`` (none for the defaults)."""
+    out: dict[str, Any] = {} if observation == "default" else {"observation": observation}
+    if scenario is not None:
+        out["scenario"] = scenario
+    return out
 
 
 MAY_CHANGE = frozenset(

@@ -99,6 +99,8 @@ def train_args(
         args += ["--sim-isolation", run.sim_isolation]
     if run.observation != "default":
         args += ["--observation", run.observation]
+    if run.scenario is not None:
+        args += ["--scenario", run.scenario]
     return [*args, "--resume", "--no-progress"]
 
 

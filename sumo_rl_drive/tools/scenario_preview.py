@@ -36,13 +36,15 @@ def preview(scenario: str | os.PathLike[str], out: str | os.PathLike[str], dpi: 
     try:
         core: Any = env.unwrapped
         road = core.road
-        starts, routes, targets, first = [], [], [], None
+        starts: list[Any] = []
+        routes: list[tuple[str, ...]] = []
+        targets: list[tuple[float, float]] = []
+        first: np.ndarray | None = None
         for seed in range(SAMPLES):
             obs, _ = env.reset(seed=seed)
             if first is None:
-                first = (
-                    obs["image"][-1] if isinstance(obs, dict) and "image" in obs else env.render()
-                )
+                pixels = isinstance(obs, dict) and "image" in obs
+                first = np.asarray(obs["image"][-1] if pixels else env.render())
             starts.append(core.ego.pose)
             nav = getattr(core, "navigator", None)
             if nav is not None and nav.plan is not None:
