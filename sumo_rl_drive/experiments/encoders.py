@@ -65,11 +65,14 @@ def cache_dir() -> Path:
     return Path(env) if env else Path.home() / ".cache" / "sumo-rl-drive"
 
 
-def encoder_key(task: str, spec: EncoderSpec, seed: int) -> str:
+def encoder_key(
+    task: str, spec: EncoderSpec, seed: int, scenario_file: str | os.PathLike[str] | None = None
+) -> str:
     """The hash of everything that decides the weights (12 hex digits): the task's scenario
-    (its view, traffic, obstacles: a changed scenario file pretrains anew), the spec, the
-    seed."""
-    scenario = load_scenario(scenario_path(task), check_network=False).model_dump(mode="json")
+    (``scenario_file`` or the bundled one: its map, view, traffic, obstacles; a changed
+    scenario pretrains anew), the spec, the seed."""
+    source = scenario_path(task) if scenario_file is None else Path(scenario_file)
+    scenario = load_scenario(source, check_network=False).model_dump(mode="json")
     text = json.dumps(
         {"task": task, "seed": seed, "format": FORMAT, "scenario": scenario, **spec.model_dump()},
         sort_keys=True,
@@ -78,7 +81,11 @@ def encoder_key(task: str, spec: EncoderSpec, seed: int) -> str:
 
 
 def collect_frames(
-    task: str, frames: int, seed: int, action_noise: float
+    task: str,
+    frames: int,
+    seed: int,
+    action_noise: float,
+    scenario: str | os.PathLike[str] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Observation images and privileged vectors of the noisy baseline on ``task``.
 
@@ -88,13 +95,15 @@ def collect_frames(
         seed: episode seeds are ``seed * 10_000 + i``; the noise is drawn from ``seed``.
         action_noise: the largest σ of the Gaussian noise on the baseline's actions [action
             units]; each episode draws its σ uniformly from [0, action_noise].
+        scenario: a scenario file replacing the task's own (None: the bundled one).
 
     Returns:
         ``images`` (frames, C, H, W) uint8 and ``targets`` (frames, D) float32.
     """
     from sumo_rl_drive.baselines import make_baseline
 
-    env = gym.make(env_id(task))
+    extra: dict[str, Any] = {} if scenario is None else {"scenario": scenario}
+    env = gym.make(env_id(task), **extra)
     try:
         space = env.observation_space
         if not isinstance(space, gym.spaces.Dict) or "image" not in space.spaces:
@@ -256,11 +265,16 @@ def compare_targets(
 
 
 def pretrained_encoder(
-    task: str, spec: EncoderSpec, seed: int, log: Callable[[str], None] | None = None
+    task: str,
+    spec: EncoderSpec,
+    seed: int,
+    log: Callable[[str], None] | None = None,
+    scenario: str | os.PathLike[str] | None = None,
 ) -> EncoderArtifact:
-    """The encoder of ``task`` pretrained by ``spec`` with ``seed``: from the cache, or
-    collected, trained and cached now (``meta["wall_s"]`` says how long that took)."""
-    key = encoder_key(task, spec, seed)
+    """The encoder of ``task`` pretrained by ``spec`` with ``seed`` (on the frames of
+    ``scenario`` where a file replaces the task's own): from the cache, or collected, trained
+    and cached now (``meta["wall_s"]`` says how long that took)."""
+    key = encoder_key(task, spec, seed, scenario)
     path = cache_dir() / "encoders" / task / f"{spec.target}-{key}.pt"
     if path.is_file():
         data = th.load(path, map_location="cpu", weights_only=False)
@@ -268,7 +282,7 @@ def pretrained_encoder(
     start = time.perf_counter()
     if log is not None:
         log(f"pretraining the {spec.target} encoder of {task} on {spec.frames:,} frames")
-    images, targets = collect_frames(task, spec.frames, seed, spec.action_noise)
+    images, targets = collect_frames(task, spec.frames, seed, spec.action_noise, scenario)
     collected = time.perf_counter() - start
     encoder, metrics = fit_encoder(images, targets, spec, seed, log)
     meta = {

@@ -224,7 +224,7 @@ def _pretrained_encoder(
 
     log = print if progress else None
     artifact = pretrained_encoder(
-        spec.hyperparameter_task, config.pretrained_encoder, spec.seed, log
+        spec.hyperparameter_task, config.pretrained_encoder, spec.seed, log, spec.scenario
     )
     _write_json(paths.root / "encoder.json", {**artifact.meta, "file": str(artifact.path)})
     return artifact

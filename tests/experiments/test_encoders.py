@@ -114,6 +114,9 @@ def test_a_changed_scenario_file_changes_the_key(tmp_path: Path, monkeypatch: An
     assert encoder_key(task, SMALL, 0) != before
     monkeypatch.setenv("SUMO_RL_DRIVE_SCENARIOS", str(bundled))
     assert encoder_key(task, SMALL, 0) == before
+    # a run's own scenario file (train --scenario) keys its encoder by that file's content
+    assert encoder_key(task, SMALL, 0, copy / f"{task}.yaml") != before
+    assert encoder_key(task, SMALL, 0, bundled / f"{task}.yaml") == before
 
 
 def test_the_cpu_profile_has_a_file_per_pair_and_encodes_every_pixel_task() -> None:
