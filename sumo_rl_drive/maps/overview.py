@@ -64,12 +64,7 @@ def render_overview(
     fig, ax = plt.subplots(figsize=(10, 10 * max(0.35, (ymax - ymin) / max(xmax - xmin, 1))))
     layers = _Layers.of(net)
     _draw(ax, net, layers, span, Polygon)
-    pad = 0.04 * span
-    ax.set_xlim(xmin - pad, xmax + pad)
-    ax.set_ylim(ymin - pad, ymax + pad)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    frame(ax, (xmin, ymin, xmax, ymax))
     ax.set_title(title or path.name.removesuffix(".gz").removesuffix(".net.xml"))
     top = layers.highest_point()
     if bbox is None and top is not None:
@@ -88,6 +83,18 @@ def render_overview(
     fig.savefig(output, dpi=dpi, bbox_inches="tight")
     plt.close(fig)
     return output
+
+
+def frame(ax: Any, bounds: tuple[float, float, float, float]) -> None:
+    """Fit the axes to ``bounds`` = (xmin, ymin, xmax, ymax) [m] with a margin, equal scales
+    and metre labels."""
+    xmin, ymin, xmax, ymax = bounds
+    pad = 0.04 * max(xmax - xmin, ymax - ymin)
+    ax.set_xlim(xmin - pad, xmax + pad)
+    ax.set_ylim(ymin - pad, ymax + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
 
 
 def draw_network(ax: Any, net: Any, span: float) -> None:

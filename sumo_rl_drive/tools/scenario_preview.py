@@ -14,7 +14,7 @@ import numpy as np
 from sumo_rl_drive.envs import env_id
 from sumo_rl_drive.envs.scenario import load_scenario
 from sumo_rl_drive.envs.spawn import through_roads
-from sumo_rl_drive.maps.overview import draw_network
+from sumo_rl_drive.maps.overview import draw_network, frame
 from sumo_rl_drive.sim.netfile import read_sumolib_net
 
 SAMPLES = 5
@@ -77,12 +77,7 @@ def preview(scenario: str | os.PathLike[str], out: str | os.PathLike[str], dpi: 
             x, y, _ = road.point_at(pose.lane, pose.s)
             ax.scatter([x], [y], marker="^", s=60, color="black", zorder=11)
     ax.scatter([], [], marker="^", color="black", label=f"starts of seeds 0-{SAMPLES - 1}")
-    pad = 0.04 * span
-    ax.set_xlim(xmin - pad, xmax + pad)
-    ax.set_ylim(ymin - pad, ymax + pad)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    frame(ax, (xmin, ymin, xmax, ymax))
     ax.legend(loc="upper right", fontsize=8)
     ax.set_title(f"{config.name} on {Path(core.net_path).name} ({config.vehicle_class})")
     if first is not None:

@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
-import numpy as np
 import pytest
 import sumo
 
@@ -16,44 +15,11 @@ from sumo_rl_drive.cli import main
 from sumo_rl_drive.envs import ENVS, env_id
 from sumo_rl_drive.envs.serves import bundled_tasks, check_network, render_report
 from sumo_rl_drive.errors import SumoRlDriveError
-from sumo_rl_drive.multiagent import MULTIAGENT_ENVS, parallel_env
+from sumo_rl_drive.multiagent import MULTIAGENT_ENVS
 from tests.helpers.networks import build
+from tests.helpers.serving import agrees
 
 RACE_TRACK = Path(os.path.dirname(sumo.__file__)) / "tools/game/racing/spreewaldring.net.xml"
-
-
-def _build(task: str, net: Path | str, vclass: str) -> Any:
-    if task in MULTIAGENT_ENVS:
-        return parallel_env(task, n_agents=2, network=net, vehicle_class=vclass)
-    return gym.make(env_id(task), network=net, vehicle_class=vclass)
-
-
-def _agrees(net: Path | str, vclass: str, steps: int = 20) -> dict[str, bool]:
-    report = check_network(net, vclass)
-    assert {v.task for v in report.verdicts} == set(ENVS) | set(MULTIAGENT_ENVS)
-    for v in report.verdicts:
-        if v.serves:
-            env = _build(v.task, net, vclass)
-            try:
-                if v.task in MULTIAGENT_ENVS:
-                    env.reset(seed=0)
-                    for _ in range(steps):
-                        env.step({a: env.action_space(a).sample() * 0 for a in env.agents})
-                else:
-                    env.reset(seed=0)
-                    for _ in range(steps):
-                        _, _, term, trunc, _ = env.step(np.zeros(env.action_space.shape,
-                                                                 np.float32))  # fmt: skip
-                        if term or trunc:
-                            env.reset()
-            finally:
-                env.close()
-        else:
-            with pytest.raises(SumoRlDriveError) as refused:
-                _build(v.task, net, vclass)
-            assert str(refused.value) == v.reason, v.task
-            assert v.fix
-    return {v.task: v.serves for v in report.verdicts}
 
 
 def test_every_bundled_task_is_checked() -> None:
@@ -61,7 +27,7 @@ def test_every_bundled_task_is_checked() -> None:
 
 
 def test_rural_junctions_serves_all_but_the_cruise_tasks_which_are_refused_as_reported() -> None:
-    served = _agrees("rural_junctions", "passenger")
+    served = agrees("rural_junctions", "passenger", 20)
     assert {t for t, ok in served.items() if not ok} == {
         "CruiseControl-v0", "AdaptiveCruiseControl-v0"}  # fmt: skip
     report = check_network("rural_junctions")
@@ -81,7 +47,7 @@ def test_the_race_track_serves_nothing_as_a_passenger_car_and_most_tasks_as_a_vi
     with pytest.raises(SumoRlDriveError) as refused:
         gym.make(env_id("LaneKeeping-v0"), network=RACE_TRACK)
     assert str(refused.value) == passenger.verdicts[0].reason
-    served = _agrees(RACE_TRACK, "vip")
+    served = agrees(RACE_TRACK, "vip", 20)
     assert not served["CruiseControl-v0"] and served["LaneKeeping-v0"]
     assert served["Navigation-v0"]
 
@@ -96,7 +62,7 @@ def test_maps_whose_roads_leave_the_area_serve_navigation_from_entries_to_exits(
     for net in (fkk_in, build("osm_long_road", tmp_path)):
         report = check_network(net)
         assert report.facts is not None and report.facts.through_roads == 0
-        served = _agrees(net, "passenger", steps=20)
+        served = agrees(net, "passenger", steps=20)
         assert served["Navigation-v0"] and served["AdaptiveNavigation-v0"], net
         assert served["MultiAgentAdaptiveNavigation-v0"]
 

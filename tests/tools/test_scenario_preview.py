@@ -11,10 +11,11 @@ from sumo_rl_drive.envs.scenario import scenario_path
 
 
 def test_preview_draws_the_scenario(tmp_path: Path) -> None:
-    """A navigation scenario among traffic (routes, targets, traffic) and a vector task."""
+    """A vector task (its RGB frame beside the map; a navigation scenario with routes,
+    targets and traffic is previewed in tests/test_your_own_map.py)."""
     import imageio.v3 as iio
 
-    for task in ("AdaptiveNavigation-v0", "LaneKeeping-v0"):
+    for task in ("LaneKeeping-v0",):
         out = tmp_path / f"{task}.png"
         assert main(["scenario", "preview", str(scenario_path(task)), "--out", str(out)]) == 0
         picture = iio.imread(out)
