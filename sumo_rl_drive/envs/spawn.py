@@ -10,6 +10,7 @@ junction whose roads all leave the map), start on the roads that enter it
 
 from __future__ import annotations
 
+import heapq
 import itertools
 import math
 from collections import Counter
@@ -162,8 +163,6 @@ def routable_roads(road: RoadMap, min_length: float, max_length: float) -> set[s
     shortest path over the road graph (junctions' own length left out). Targets are, as the
     navigator draws them: from a through road (:func:`through_roads`) another through road,
     from an entry road a road that leaves the map (:func:`entry_exit_roads`)."""
-    import heapq
-
     graph = road_graph(road)
     through = through_roads(road)
     _, exits = entry_exit_roads(road)
