@@ -90,6 +90,7 @@ def _scenario(task: str, net: Path, vclass: str, out: Path) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_the_three_commands_train_a_navigation_policy_on_an_imported_town(
     tmp_path: Path,
 ) -> None:
