@@ -1,0 +1,112 @@
+run:
+  task: AdaptiveNavigation-v0
+  algo: sac
+  seed: 0
+  steps: 48000
+  n_envs: 1
+  eval_every: 10000
+  eval_episodes: 50
+  overrides: {}
+  device: auto
+  torch_threads: 1
+  baseline: true
+  keep_checkpoints: all
+  hyperparameter_root: null
+  sim_isolation: auto
+  observation: default
+  agents: null
+hyperparameter_file: /work/main/train/AdaptiveNavigation-v0/sac.yaml
+hyperparameters:
+  action_type: continuous
+  policy: SharedExtractorSACPolicy
+  policy_kwargs:
+    net_arch:
+    - 512
+    - 512
+    features_extractor_class: ImageVectorExtractor
+    features_extractor_kwargs: null
+  normalize_observations: false
+  pretrained_encoder: null
+  augmentation: none
+  learning_rate: 0.0003
+  buffer_size: 100000
+  learning_starts: 100
+  batch_size: 256
+  tau: 0.005
+  gamma: 0.99
+  train_freq: 1
+  gradient_steps: 1
+  n_steps: 1
+  ent_coef: auto
+  target_update_interval: 1
+  target_entropy: auto
+eval_seeds:
+- 1000
+- 1001
+- 1002
+- 1003
+- 1004
+- 1005
+- 1006
+- 1007
+- 1008
+- 1009
+- 1010
+- 1011
+- 1012
+- 1013
+- 1014
+- 1015
+- 1016
+- 1017
+- 1018
+- 1019
+- 1020
+- 1021
+- 1022
+- 1023
+- 1024
+- 1025
+- 1026
+- 1027
+- 1028
+- 1029
+- 1030
+- 1031
+- 1032
+- 1033
+- 1034
+- 1035
+- 1036
+- 1037
+- 1038
+- 1039
+- 1040
+- 1041
+- 1042
+- 1043
+- 1044
+- 1045
+- 1046
+- 1047
+- 1048
+- 1049
+distill:
+  teacher: baseline
+  labels: 6000
+  iterations: 8
+  epochs: 4
+  batch_size: 64
+  learning_rate: 0.0003
+  beta:
+  - 1.0
+  - 0.5
+  - 0.25
+  - 0.0
+  dataset_cap: 50000
+  episode_steps: 1000
+  finetune_steps: 0
+teacher:
+  kind: baseline
+  task: AdaptiveNavigation-v0
+labels: 48000
