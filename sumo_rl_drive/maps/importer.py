@@ -29,9 +29,9 @@ from pathlib import Path
 from typing import Literal
 from xml.etree import ElementTree
 
-from sumo_rl_drive.errors import SumoRlDriveError
+from sumo_rl_drive.errors import ConfigError, SumoRlDriveError
 from sumo_rl_drive.maps.overview import render_overview
-from sumo_rl_drive.sim.permissions import VEHICLE_CLASSES
+from sumo_rl_drive.sim.permissions import check_vclass
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env, sumo_binary
 
 TlsMode = Literal["keep", "guess", "none"]
@@ -133,10 +133,10 @@ def check_import_args(
             f"bad map name {name!r}: use only letters, digits, '_' and '-', not first (it names "
             "the folder and its files)"
         )
-    if vclass not in VEHICLE_CLASSES:
-        raise MapImportError(
-            f"unknown vehicle class {vclass!r}; SUMO's classes: {', '.join(VEHICLE_CLASSES)}"
-        )
+    try:
+        check_vclass(vclass)
+    except ConfigError as exc:  # the import's own error, with the same message
+        raise MapImportError(str(exc)) from None
     if tls not in TLS_MODES:
         raise MapImportError(f"unknown traffic-light mode {tls!r}; use one of {TLS_MODES}")
     kind = source_kind(source)
