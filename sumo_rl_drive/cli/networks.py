@@ -1,4 +1,4 @@
-"""``sumo-rl-drive networks build|render|import``: the bundled maps built from their plain XML,
+"""``sumo-rl-drive networks build|render|import|check``: the bundled maps built from plain XML,
 their overview pictures, and maps imported from OpenStreetMap or OpenDRIVE."""
 
 from __future__ import annotations
@@ -88,7 +88,7 @@ def add_parser(sub: Any) -> None:
     from sumo_rl_drive.sim import BUNDLED_MAPS
 
     maps = list(BUNDLED_MAPS)
-    net = sub.add_parser("networks", help="build, render or import road networks")
+    net = sub.add_parser("networks", help="build, render, import or check road networks")
     net_sub = net.add_subparsers(dest="action", required=True)
     b = net_sub.add_parser("build", help="netconvert the plain-XML sources into .net.xml")
     b.add_argument(
