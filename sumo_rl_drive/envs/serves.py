@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from sumo_rl_drive.envs.config import TaskConfig
-from sumo_rl_drive.envs.scenario import load_scenario, scenarios_dir
+from sumo_rl_drive.envs.scenario import load_scenario, scenario_path, scenarios_dir
 from sumo_rl_drive.envs.spawn import (
     SpawnError,
     check_capacity,
@@ -108,7 +108,7 @@ def _fix(config: TaskConfig, reason: str) -> str:
 
 def check_task(task: str, network: str | os.PathLike[str], vclass: str = EGO_VCLASS) -> TaskVerdict:
     """Whether ``task``'s env can be built on ``network`` for ``vclass`` (see the module)."""
-    config = load_scenario(scenarios_dir() / f"{task}.yaml", check_network=False)
+    config = load_scenario(scenario_path(task), check_network=False)
     net = resolve_network(network)
     try:
         road = SumoRoadMap.from_network(net, vclass)
