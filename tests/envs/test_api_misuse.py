@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -11,6 +12,7 @@ import pytest
 import sumo_rl_drive  # noqa: F401  (registers the envs)
 from sumo_rl_drive.envs.errors import ResetNeededError
 from sumo_rl_drive.envs.scenario import scenario_path
+from sumo_rl_drive.envs.spawn import SpawnError
 from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.sim import RouteNotFoundError
 
@@ -69,7 +71,7 @@ def test_a_refused_reset_leaves_the_env_as_it_was(
 
 
 def test_step_after_a_failed_reset_needs_a_reset(tmp_path: Path) -> None:
-    # routes of 3-12 km on a map whose routes are shorter: the reset fails after SUMO started
+    # routes of 3-12 km on a map whose routes are shorter: refused when the env is built
     text = (
         scenario_path("Navigation-v0")
         .read_text()
@@ -77,7 +79,14 @@ def test_step_after_a_failed_reset_needs_a_reset(tmp_path: Path) -> None:
         .replace("max_route_length: 1200.0", "max_route_length: 12000.0")
     )
     (tmp_path / "far.yaml").write_text(text)
-    env = gym.make("sumo_rl_drive/Navigation-v0", scenario=str(tmp_path / "far.yaml")).unwrapped
+    with pytest.raises(SpawnError, match="no start road has a route of 3000-12000 m"):
+        gym.make("sumo_rl_drive/Navigation-v0", scenario=str(tmp_path / "far.yaml"))
+    # given to the car after that check, they make its reset fail once SUMO has started
+    env: Any = gym.make("sumo_rl_drive/Navigation-v0").unwrapped
+    nav = env.config.navigation.model_copy(
+        update={"min_route_length": 3000.0, "max_route_length": 12000.0}
+    )
+    env.agent.config = env.config.model_copy(update={"navigation": nav})
     with pytest.raises(RouteNotFoundError, match="no route of 3000-12000 m"):
         env.reset(seed=0)
     with pytest.raises(ResetNeededError, match="the last reset\\(\\) failed"):
@@ -114,7 +123,7 @@ def test_step_after_truncation_needs_a_reset(tmp_path: Path) -> None:
 
 def test_a_terminated_navigation_episode_is_not_stepped_on() -> None:
     # formerly: OverflowError (math.ceil(inf) in the waypoints) ~170 steps later
-    env = gym.make("sumo_rl_drive/Navigation-v0").unwrapped
+    env: Any = gym.make("sumo_rl_drive/Navigation-v0").unwrapped
     env.reset(seed=0)
     action = np.array([1.0, 0.6], dtype=np.float32)
     for _ in range(400):
