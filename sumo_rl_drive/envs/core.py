@@ -29,7 +29,7 @@ from sumo_rl_drive.envs.observations import (
 from sumo_rl_drive.envs.privileged import PrivilegedObservation
 from sumo_rl_drive.envs.rewards import REWARDS
 from sumo_rl_drive.envs.solo import SoloEngine
-from sumo_rl_drive.envs.spawn import navigation_spawns, resolve_spawns
+from sumo_rl_drive.envs.spawn import task_spawns
 from sumo_rl_drive.envs.state import DrivingState
 from sumo_rl_drive.errors import ConfigError
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
@@ -90,12 +90,7 @@ class TaskSim:
             raise ValueError(f"unknown reward {config.reward!r}; known: {list(REWARDS)}")
         self._renderer: Any = None
         where = f"network {self.net_path.name}"
-        self.spawns = resolve_spawns(self.road, config.spawn, where, derive=network is not None)
-        if config.navigation is not None:
-            nav = config.navigation
-            self.spawns = navigation_spawns(
-                self.road, self.spawns, nav.min_route_length, nav.max_route_length, where
-            )
+        self.spawns = task_spawns(self.road, config, where, derive=network is not None)
         self.session: SumoSession | None = None
 
     def new_agent(

@@ -24,7 +24,7 @@ from pydantic.fields import FieldInfo
 
 from sumo_rl_drive.envs.config import TaskConfig
 from sumo_rl_drive.envs.scenario import ScenarioError, load_scenario, scenario_path
-from sumo_rl_drive.envs.spawn import SpawnError, navigation_spawns, resolve_spawns, spawn_capacity
+from sumo_rl_drive.envs.spawn import SpawnError, spawn_capacity, task_spawns
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim.errors import NetworkFileError
 from sumo_rl_drive.sim.netfile import resolve_network
@@ -207,13 +207,7 @@ def check_scenario(path: str | os.PathLike[str]) -> ScenarioCheck:
         config = load_scenario(p, check_network=False)
         net = resolve_network(config.network)
         road = SumoRoadMap.from_network(net, config.vehicle_class)
-        where = f"network {net.name}"
-        spawns = resolve_spawns(road, config.spawn, where, derive=config.spawn.lane is None)
-        if config.navigation is not None:
-            nav = config.navigation
-            spawns = navigation_spawns(
-                road, spawns, nav.min_route_length, nav.max_route_length, where
-            )
+        spawns = task_spawns(road, config, f"network {net.name}", derive=config.spawn.lane is None)
     except ScenarioError as exc:
         return ScenarioCheck(p, (str(exc),), ())
     except (NetworkFileError, SpawnError) as exc:

@@ -27,11 +27,10 @@ from sumo_rl_drive.envs.scenario import load_scenario, scenario_path, scenarios_
 from sumo_rl_drive.envs.spawn import (
     SpawnError,
     check_capacity,
-    navigation_spawns,
-    resolve_spawns,
     road_loop_length,
     spawn_capacity,
     straight_length,
+    task_spawns,
     through_roads,
 )
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
@@ -117,13 +116,7 @@ def check_task(task: str, network: str | os.PathLike[str], vclass: str = EGO_VCL
             task, False, str(exc), "a vehicle class its lanes admit (--vclass, vehicle_class)"
         )
     try:
-        where = f"network {net.name}"
-        spawns = resolve_spawns(road, config.spawn, where, derive=True)
-        nav = config.navigation
-        if nav is not None:
-            spawns = navigation_spawns(
-                road, spawns, nav.min_route_length, nav.max_route_length, where
-            )
+        spawns = task_spawns(road, config, f"network {net.name}", derive=True)
         if config.agents is not None:
             where = f"{config.name} on network {net.name}"
             check_capacity(road, spawns, MULTI_AGENT_CARS, config.agents.min_gap, where)
@@ -132,6 +125,7 @@ def check_task(task: str, network: str | os.PathLike[str], vclass: str = EGO_VCL
     except SpawnError as exc:
         return TaskVerdict(task, False, str(exc), _fix(config, str(exc)))
     note = None
+    nav = config.navigation
     if nav is not None:
         note = (
             f"{len({road.lane(k).road for k, _ in spawns})} start roads with routes of "

@@ -18,7 +18,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from sumo_rl_drive.envs.config import SpawnConfig
+from sumo_rl_drive.envs.config import SpawnConfig, TaskConfig
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.road.base import RoadMap
 from sumo_rl_drive.sim.errors import UnknownIdError
@@ -210,6 +210,18 @@ def navigation_spawns(
             f"{len(starts)} start roads tried)"
         )
     return kept
+
+
+def task_spawns(
+    road: RoadMap, config: TaskConfig, where: str, derive: bool = True
+) -> list[tuple[str, float]]:
+    """The spawn points a task's env starts on: :func:`resolve_spawns`, and for a navigation
+    task those with a route of its length (:func:`navigation_spawns`)."""
+    spawns = resolve_spawns(road, config.spawn, where, derive)
+    nav = config.navigation
+    if nav is not None:
+        spawns = navigation_spawns(road, spawns, nav.min_route_length, nav.max_route_length, where)
+    return spawns
 
 
 def _rank(road: RoadMap, lane_id: str) -> tuple[int, str]:
