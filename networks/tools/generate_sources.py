@@ -384,8 +384,15 @@ CURVED = {  # edge -> lateral bulge of its midpoint [m]
 }
 
 
-def rural_junctions() -> None:
-    net = PlainNet("rural_junctions")
+LIGHTS = ((1, 2), (2, 2), (3, 1), (3, 2))  # rural_junctions_lights: its four X junctions
+
+
+def rural_junctions(
+    name: str = "rural_junctions", lights: tuple[tuple[int, int], ...] = ()
+) -> None:
+    """The rural town; ``lights``: grid positions whose junctions get traffic lights (SUMO's
+    static default programme, 90 s cycle)."""
+    net = PlainNet(name)
     net.types.extend(
         [
             '    <type id="rural" priority="2" numLanes="1" speed="13.89" width="3.00"'
@@ -401,7 +408,8 @@ def rural_junctions() -> None:
 
     for i in range(len(GRID_X)):
         for j in range(len(GRID_Y)):
-            net.node(f"J{i}{j}", *pos(i, j), shape_radius=JUNCTION_RADIUS)
+            kind = "traffic_light" if (i, j) in lights else "priority"
+            net.node(f"J{i}{j}", *pos(i, j), kind=kind, shape_radius=JUNCTION_RADIUS)
 
     def add(a: tuple[int, int], b: tuple[int, int], etype: str) -> None:
         if (a, b) in REMOVED:
@@ -441,16 +449,19 @@ def rural_junctions() -> None:
         for j in range(len(GRID_Y) - 1):
             add((i, j), (i, j + 1), "rural")
 
-    net.write(
-        {**COMMON_OPTIONS, "junctions.corner-detail": "5"},
-        "rural_junctions: a small rural town with T and X junctions.",
+    described = (
+        f"{name}: the rural town with traffic lights at its four X junctions."
+        if lights
+        else f"{name}: a small rural town with T and X junctions."
     )
+    net.write({**COMMON_OPTIONS, "junctions.corner-detail": "5"}, described)
 
 
 def main() -> None:
     highway_eight()
     long_straights()
     rural_junctions()
+    rural_junctions("rural_junctions_lights", LIGHTS)
 
 
 if __name__ == "__main__":

@@ -160,6 +160,10 @@ class NavigationBaseline(_Base):
     whose link has priority over its own has a claim on the junction, and it does not enter
     while the road beyond has no room for it; once it cannot stop before the line any more
     (over 5 m/s² needed) it goes on.
+
+    At a traffic light (``state.signal``) it stops at a red line as behind a standing vehicle
+    there. On yellow it decides once per signal: it stops where it can within 5 m/s², else it
+    goes on (it is then less than ``v / 10 s`` from the line: through before a 3 s yellow ends).
     """
 
     LATERAL = 1.5  # curve speed limit: v^2 |kappa| <= this [m/s^2]
@@ -170,12 +174,35 @@ class NavigationBaseline(_Base):
     PATH_MARGIN = 0.4  # lateral clearance kept to vehicles beside its path [m]
     ROOM = 3.0  # room wanted beyond the junction, besides its length [m]
     TRAFFIC_REFERENCE = 0.8  # among traffic the path carries a point this far ahead [m]
+    SIGNAL_RANGE = 80.0  # a traffic light is heeded from this far before its line [m]
+    SIGNAL_MARGIN = 1.0  # it stops this far before the stop line, besides IDM's gap [m]
 
     def reset(self, env: Any) -> None:
         super().reset(env)
         self._plan: Any = None
         self.tracker: PathTracker | None = None
         self._shift = 0.0  # the tracked point ahead of the body centre [m]
+        self._through: tuple[str, int] | None = None  # the signal it decided to pass on yellow
+
+    def _signal_stop(self, e: Any, speed: float) -> float | None:
+        """Distance [m] from the front bumper to where it stops for a traffic light, or None
+        (no light within SIGNAL_RANGE, green or off, or passed on yellow: see the class)."""
+        sig = e.state.signal
+        if sig is None or sig.distance > self.SIGNAL_RANGE:
+            return None
+        key = (sig.tls, sig.link)
+        colour = sig.colour
+        if colour in ("green", "off"):
+            self._through = None
+            return None
+        if self._through == key:
+            return None
+        if colour == "yellow":
+            room = max(sig.distance - self.SIGNAL_MARGIN, 0.05)
+            if speed * speed / (2.0 * room) > self.COMMIT_BRAKE:
+                self._through = key
+                return None
+        return max(sig.distance - self.SIGNAL_MARGIN, 0.0)
 
     def _build(self, env: Any) -> None:
         """One path along the route: per edge the lane that leads on (changing lanes smoothly
@@ -309,5 +336,9 @@ class NavigationBaseline(_Base):
             v_target = min(v_target, math.sqrt(2.0 * self.STOP_BRAKE * max(stop_line - 1.0, 0.0)))
         if to_go <= 0.5:
             return np.array([-1.0, self.tracker.steer(state)], np.float32)
-        pedal = self._follow(env, 3.6 * v_target, self._path_gap(e, s, speed))
+        gap = self._path_gap(e, s, speed)
+        signal = self._signal_stop(e, speed)
+        if signal is not None:
+            gap = signal if gap is None else min(gap, signal)
+        pedal = self._follow(env, 3.6 * v_target, gap)
         return np.array([pedal, self.tracker.steer(state)], np.float32)

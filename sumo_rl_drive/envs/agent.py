@@ -203,7 +203,8 @@ class EgoAgent:
 
     @property
     def terminated(self) -> bool:
-        """The current state ends the car's episode (a collision, off the lane, success)."""
+        """The current state ends the car's episode (a collision, off the lane, a red light
+        run where the task ends episodes for it, success)."""
         assert self.state is not None
         return self.state.terminal or self.state.success
 
@@ -240,7 +241,14 @@ class EgoAgent:
         # offsets within OFFSET_TOLERANCE of o_m count as within: on a lane change with o_m at
         # half the lane width (obstacle avoidance) the boundary itself must not end the episode
         too_far = abs(offset) > self.config.max_offset + OFFSET_TOLERANCE
-        terminal = too_far or collision.happened or off_road
+        junction = report.junction
+        ran_red = junction is not None and junction.ran_red
+        terminal = (
+            too_far
+            or collision.happened
+            or off_road
+            or (ran_red and self.config.terminate_on_red_light)
+        )
         speed_kmh = max(vehicle.speed, 0.0) * 3.6
         front_distance = NO_FRONT_DISTANCE
         front_speed = speed_kmh  # no vehicle ahead: relative velocity 0
@@ -268,8 +276,10 @@ class EgoAgent:
         obstacle = (
             np.array([t == OBSTACLE_TYPE for t in n.types], dtype=bool) if n.types else _NO_FLAGS
         )
-        scene = Scene(box, ego.z, centres, yaws, n.length, n.width, obstacle, target, n.speed)
-        junction = report.junction
+        scene = Scene(
+            box, ego.z, centres, yaws, n.length, n.width, obstacle, target, n.speed,
+            report.signals,
+        )  # fmt: skip
         return DrivingState(
             vehicle=vehicle,
             controls=controls,
@@ -296,6 +306,8 @@ class EgoAgent:
             obstacles=report.obstacles,
             route=route,
             right_of_way=junction.right_of_way if junction is not None else None,
+            signal=report.signal,
+            red_light=ran_red,
         )
 
     def info(self) -> dict[str, Any]:
@@ -320,5 +332,15 @@ class EgoAgent:
             "is_success": s.success,
             "throttle": s.controls.throttle,
             "steer": s.controls.steer,
+            "next_signal": _signal_info(s),
+            "red_light": s.red_light,
             **junction_info(self.report, s),
         }
+
+
+def _signal_info(s: DrivingState) -> dict[str, Any] | None:
+    """``info["next_signal"]``: the next traffic light on the route, or None."""
+    sig = s.signal
+    if sig is None:
+        return None
+    return {"id": sig.tls, "state": sig.colour, "distance": sig.distance}

@@ -168,6 +168,13 @@ class TaskConfig(_Frozen):
     max_offset: float = Field(
         default=1.62, gt=0.0, description="lane offset ending the episode, inf for none [m]"
     )
+    terminate_on_red_light: bool = Field(
+        default=True,
+        description=(
+            "entering a junction while the ego's traffic light shows red ends the episode as "
+            "a failure (false: only info['red_light'] says so)"
+        ),
+    )
     throttle: ThrottleSchedule | None = Field(
         default=None, description="uncontrolled throttle (None: the agent's or fixed 0)"
     )

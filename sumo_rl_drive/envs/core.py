@@ -83,6 +83,9 @@ class TaskSim:
             vehicle_class=config.vehicle_class,
         )
         self.road = SumoRoadMap.from_network(self.net_path, config.vehicle_class)
+        self.solo = config.solo and not self.road.signals
+        """the car has no SUMO twin (``TaskConfig.solo`` on a map without traffic lights: a
+        map with lights runs SUMO for them, and the car's twin sees its next signal)"""
         self.action_spec: ActionSpec = make_action(config.controls, action_type)
         if config.observation not in VECTORS:
             raise ValueError(f"unknown observation {config.observation!r}; known: {list(VECTORS)}")
@@ -182,7 +185,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
             EGO, streams="env", observation=self._privileged if observation != "default" else None
         )
         self._virtual = virtual_report(EGO)  # SUMO's report of an ego without a twin
-        self._solo = self.config.solo  # (a frozen config: computed once, read every step)
+        self._solo = self.solo  # (computed once, read every step)
         self._solo_engine: SoloEngine | None = None  # for this session (solo tasks)
         self.observation_builder = self.agent.observation_builder
         self.reward_fn = self.agent.reward_fn
@@ -259,7 +262,7 @@ class DrivingEnv(TaskSim, gym.Env[Any, Any]):
             index = int(options["spawn"])
         lane, s = self.spawns[index]
         cfg = self.config
-        car = self.agent.prepare(lane, s, engine, seeds, twin=not cfg.solo)
+        car = self.agent.prepare(lane, s, engine, seeds, twin=not self.solo)
         solo = self._solo_engine
         if solo is not None and solo.begun:  # nothing in SUMO to set up again
             report = self._virtual

@@ -48,7 +48,10 @@ class SceneRenderer:
     def image(self, state: DrivingState) -> np.ndarray:
         scene = state.scene
         return self.renderer.observation(
-            self._pose(scene), scene_vehicles(scene), (scene.ego.length, scene.ego.width)
+            self._pose(scene),
+            scene_vehicles(scene),
+            (scene.ego.length, scene.ego.width),
+            scene.signals,
         )
 
     def frame(self, state: DrivingState, size: tuple[int, int] = FRAME_SIZE) -> np.ndarray:
@@ -59,4 +62,5 @@ class SceneRenderer:
             size=size,
             ego_size=(scene.ego.length, scene.ego.width),
             target=scene.target,
+            signals=scene.signals,
         )

@@ -39,6 +39,38 @@ def scenario_path(task: str) -> Path:
     return scenarios_dir() / f"{task.split('/')[-1]}.yaml"
 
 
+def variants_dir() -> Path:
+    """The folder of the bundled scenario variants (``scenarios/variants/``): other setups of a
+    task, given by name as ``scenario=`` (e.g. ``"AdaptiveNavigation-lights"``)."""
+    return scenarios_dir() / "variants"
+
+
+def variant_names() -> list[str]:
+    """The names of the bundled scenario variants."""
+    folder = variants_dir()
+    return sorted(p.stem for p in folder.glob("*.yaml")) if folder.is_dir() else []
+
+
+def scenario_file(scenario: str | os.PathLike[str]) -> Path:
+    """A scenario file's path: ``scenario`` as a path where it names a file (or has a folder
+    or a ``.yaml`` suffix), else the bundled variant of that name.
+
+    Raises:
+        ScenarioError: neither a file nor a variant (the variants listed).
+    """
+    p = Path(scenario).expanduser()
+    if p.is_file() or p.suffix in (".yaml", ".yml") or len(p.parts) > 1:
+        return p
+    variant = variants_dir() / f"{p.name}.yaml"
+    if variant.is_file():
+        return variant
+    known = ", ".join(variant_names()) or "none"
+    raise ScenarioError(
+        f"scenario {os.fspath(scenario)!r} is neither a file nor a bundled variant "
+        f"(variants: {known})"
+    )
+
+
 def load_scenario(path: str | os.PathLike[str], check_network: bool = True) -> TaskConfig:
     """Load and validate a scenario file.
 
@@ -86,8 +118,9 @@ def task_config(
     unexpected: dict[str, object],
     vehicle_class: str | None = None,
 ) -> TaskConfig:
-    """A task env's configuration: ``config`` as given, else the ``scenario`` file, else the
-    task's bundled file (the network is checked only where ``network`` does not replace it);
+    """A task env's configuration: ``config`` as given, else the ``scenario`` file (or bundled
+    variant name, :func:`scenario_file`), else the task's bundled file (the network is checked
+    only where ``network`` does not replace it);
     ``vehicle_class`` (a SUMO vehicle class) replaces the file's.
 
     Raises:
@@ -97,7 +130,7 @@ def task_config(
     if unexpected:
         raise TypeError(f"{task}: unexpected arguments {sorted(unexpected)}")
     if config is None:
-        path = scenario if scenario is not None else scenario_path(task)
+        path = scenario_file(scenario) if scenario is not None else scenario_path(task)
         config = load_scenario(path, check_network=network is None and vehicle_class is None)
     if vehicle_class is not None:
         config = config.model_copy(update={"vehicle_class": check_vclass(vehicle_class)})

@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 from sumo_rl_drive.common.frozen import fast_init
 from sumo_rl_drive.road.base import LaneChange
 from sumo_rl_drive.sim.obstacles import Obstacle
+from sumo_rl_drive.sim.signals import NextSignal
 from sumo_rl_drive.vehicle.collision import Collision
 from sumo_rl_drive.vehicle.dynamics import VehicleState
 from sumo_rl_drive.vehicle.geometry import Box2D
@@ -40,6 +41,8 @@ class Scene:
         target: navigation target (x, y) [m], or None.
         speeds: (N,) the other vehicles' speeds [m/s] (None: not known; the privileged
             observation reads them).
+        signals: traffic light id -> SUMO state string (None: a map without lights): the
+            stop lines are drawn in their state.
     """
 
     ego: Box2D
@@ -51,6 +54,7 @@ class Scene:
     obstacle: NDArray[np.bool_]
     target: tuple[float, float] | None = None
     speeds: NDArray[np.float64] | None = None
+    signals: dict[str, str] | None = None
 
 
 @fast_init
@@ -77,15 +81,18 @@ class DrivingState:
         success: the task's success criterion held at this step.
         step: steps taken in the episode (1 after the first step).
         max_offset: the task's o_m [m] (inf where it has none).
-        terminal: the step ends the episode (too large an offset or a collision).
+        terminal: the step ends the episode (too large an offset, a collision, or a red light
+            run where the task ends episodes for it).
         scene: what a renderer draws.
         lane_s: where the ego's body centre is along ``lane`` [m] (NaN when no lane).
         obstacles: the active obstacles placed for the ego (obstacle avoidance).
         route: the navigation route's edges (the current plan; empty without navigation).
         right_of_way: whether the ego has the right of way at its current or next junction
             within 50 m (``info["right_of_way"]``; None: no junction, or not known).
+        signal: the next traffic light on the ego's route (None: none).
+        red_light: the ego entered a junction this step while its light showed red.
 
-    The last four are read only by the privileged observation
+    ``obstacles``, ``route`` and ``right_of_way`` are read only by the privileged observation
     (:mod:`sumo_rl_drive.envs.privileged`).
     """
 
@@ -114,6 +121,8 @@ class DrivingState:
     obstacles: tuple[Obstacle, ...] = ()
     route: tuple[str, ...] = ()
     right_of_way: bool | None = None
+    signal: NextSignal | None = None
+    red_light: bool = False
 
     @property
     def speed_kmh(self) -> float:

@@ -180,7 +180,7 @@ class MultiAgentDrivingEnv(TaskSim, ParallelEnv[str, Any, Any]):
         if chosen is None:
             chosen = choose_spawns(self.road, self.spawns, n, rng, self.min_gap)
         cfg = self.config
-        twin = n > 1 or not cfg.solo
+        twin = n > 1 or not self.solo
         cars = tuple(
             self.cars[a].prepare(*self.spawns[i], engine, seeds, twin)
             for a, i in zip(self.possible_agents, chosen, strict=True)

@@ -56,6 +56,6 @@ class SceneFrame:
         target = scenes[0].target if len(scenes) == 1 else None
         img: np.ndarray = self.renderer.frame(
             pose, Vehicles(data, has_z=False, has_kind=True), size=self.size, target=target,
-            draw_ego=False,
+            draw_ego=False, signals=scenes[0].signals,
         )  # fmt: skip
         return img

@@ -24,7 +24,7 @@ the ego's level.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from enum import IntEnum
 
@@ -34,6 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from sumo_rl_drive.common.jit import njit
 from sumo_rl_drive.render.palette import GRAY, RGB, GrayPalette, RgbPalette
+from sumo_rl_drive.render.signals import StopLines
 from sumo_rl_drive.render.static_layer import (
     RAISED_MIN_Z,
     SHIFT,
@@ -361,6 +362,11 @@ class TopDownRenderer:
         self._crop = np.empty((2, 3), dtype=np.float64)  # observation's warp matrix, per call
         self._backgrounds: dict[tuple[int, int], UInt8Array] = {}
         self._kind_rgb = (rgb.vehicle, rgb.obstacle, rgb.ego)
+        self.stop_lines = StopLines(road_map) if getattr(road_map, "signals", ()) else None
+        """the traffic lights' stop lines (None: a map without lights)"""
+        self._gray_signals = gray.signals()
+        self._rgb_signals = rgb.signals()
+        self._reach = view.radius()
 
     # ------------------------------------------------------------------ static layers
     def layer(self, level: Level) -> StaticLayer:
@@ -396,6 +402,7 @@ class TopDownRenderer:
         ego_pose: EgoPose,
         vehicles: VehiclesLike = None,
         ego_size: tuple[float, float] | None = None,
+        signals: Mapping[str, str] | None = None,
     ) -> UInt8Array:
         """The grayscale observation, shape (1, height, width) uint8.
 
@@ -403,6 +410,8 @@ class TopDownRenderer:
             ego_pose: (x, y, yaw[, z]) of the ego body centre [m, m, rad, m].
             vehicles: other road users (see :class:`Vehicles`); the ego must not be among them.
             ego_size: (length, width) of the ego body [m]; default the renderer's.
+            signals: traffic light id -> SUMO state string: stop lines drawn in their state
+                (:mod:`sumo_rl_drive.render.signals`); None draws none.
         """
         x, y, yaw, z = _pose(ego_pose)
         level: Level = "raised" if self._multi_level and z >= RAISED_MIN_Z else "ground"
@@ -431,6 +440,9 @@ class TopDownRenderer:
             borderMode=cv2.BORDER_CONSTANT,
             borderValue=self.gray.off_road,
         )
+        if signals and self.stop_lines is not None:
+            world = np.array([[a11, a12, b1], [a21, a22, b2]])
+            self.stop_lines.draw(img, world, (x, y), self._reach, signals, self._gray_signals)
         v = _as_vehicles(vehicles)
         if v is not None and _all_outside(v.data, a11, a12, b1, a21, a22, b2, p, w, h):
             v = None  # (drawn, they would leave no pixel: OpenCV clips them)
@@ -507,6 +519,7 @@ class TopDownRenderer:
         route: ArrayLike | None = None,
         target: tuple[float, float] | None = None,
         draw_ego: bool = True,
+        signals: Mapping[str, str] | None = None,
     ) -> UInt8Array:
         """An RGB picture of the same view, shape (height, width, 3) uint8.
 
@@ -519,6 +532,7 @@ class TopDownRenderer:
             target: optional (x, y) [m] marked with a ring (e.g. the navigation target).
             draw_ego: False draws no ego box at the pose (a scene view centred elsewhere,
                 its learning cars given as :attr:`VehicleKind.EGO` vehicles).
+            signals: traffic light id -> SUMO state string: stop lines in their colours.
         """
         x, y, yaw, z = _pose(ego_pose)
         h, w = int(size[0]), int(size[1])
@@ -558,6 +572,8 @@ class TopDownRenderer:
                 cv2.polylines(img, rails, False, pal.rail, rail_px, cv2.LINE_AA, SHIFT)
             if lv != level and v is not None and fixed is not None:
                 self._fill_rgb(img, v, fixed, other, ppm)
+        if signals and self.stop_lines is not None:
+            self.stop_lines.draw(img, m, (x, y), reach, signals, self._rgb_signals, cv2.LINE_AA)
         if route is not None:
             pts = np.asarray(route, dtype=np.float64).reshape(-1, 2)
             if len(pts) >= 2:

@@ -103,11 +103,34 @@ class LanePose:
     distance: float
 
 
+@dataclass(frozen=True)
+class SignalLink:
+    """A connection a traffic light controls: where its stop line is and which character of
+    the light's state string it shows.
+
+    Attributes:
+        tls: the traffic light's id.
+        index: the link's index in the light's state string.
+        lane: the lane that ends at the stop line (a normal lane).
+        to: the lane the connection leads to (its first junction lane, else the next road's).
+        slot: this link's place among its lane's controlled links, 0 = rightmost.
+        slots: how many controlled links leave its lane (the stop line is split among them).
+    """
+
+    tls: str
+    index: int
+    lane: str
+    to: str
+    slot: int = 0
+    slots: int = 1
+
+
 class RoadMap(ABC):
     """A road network as lanes with geometry; answers where a pose is on it."""
 
     lanes: dict[str, Lane]
     junction_polygons: list[FloatArray]  # (K, 2) outlines of junction areas [m]
+    signals: tuple[SignalLink, ...] = ()  # the links traffic lights control
 
     @property
     @abstractmethod

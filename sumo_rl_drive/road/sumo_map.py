@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from sumo_rl_drive.common.jit import njit
-from sumo_rl_drive.road.base import FloatArray, Lane, LanePose, RoadMap
+from sumo_rl_drive.road.base import FloatArray, Lane, LanePose, RoadMap, SignalLink
 from sumo_rl_drive.sim.netfile import (
     READ_ERRORS,
     NetworkFileError,
@@ -47,6 +47,10 @@ PREFER_SLACK = 0.25  # a preferred lane wins when at most this much farther than
 
 
 _TWO_PI = 2 * math.pi
+
+
+# a controlled link's side of its lane's stop line: right turns right, then straight, left, U
+_SIDE = {"R": 0, "r": 0, "s": 1, "L": 2, "l": 2, "t": 3}
 
 
 def _usable(lane: object, vclass: str) -> str | None:
@@ -104,8 +108,11 @@ class SumoRoadMap(RoadMap):
         junctions: list[FloatArray],
         source: str,
         vclass: str = EGO_VCLASS,
+        signals: tuple[SignalLink, ...] = (),
     ) -> None:
         self.lanes = lanes
+        self.signals = signals
+        """the connections traffic lights control (their stop lines)"""
         self.vclass = vclass
         """the SUMO vehicle class whose lanes the map holds"""
         self.junction_polygons = junctions
@@ -148,6 +155,7 @@ class SumoRoadMap(RoadMap):
         net = sumolib.net.readNet(str(path), withInternal=True)
         lanes: dict[str, Lane] = {}
         raw: dict[str, dict[str, object]] = {}
+        controlled: dict[str, list[tuple[int, int, str, str]]] = {}  # lane -> its lit links
         for edge in net.getEdges(withInternal=True):
             internal = edge.getFunction() == "internal"
             if edge.getFunction() not in ("", "normal", "internal"):
@@ -173,6 +181,12 @@ class SumoRoadMap(RoadMap):
                         continue
                     target = via if via else conn.getToLane().getID()
                     succ.append(target)
+                    tls = conn.getTLSID()
+                    if tls and not internal:
+                        side = _SIDE.get(conn.getDirection(), 1)
+                        controlled.setdefault(lane.getID(), []).append(
+                            (side, int(conn.getTLLinkIndex()), str(tls), target)
+                        )
                     if conn.getDirection() == "t":
                         turns.append(target)
                     rank = (
@@ -241,7 +255,12 @@ class SumoRoadMap(RoadMap):
             for node in net.getNodes()
             if len(node.getShape()) >= 3 and _serves_cars(node, lanes)
         ]
-        return cls(lanes, junctions, str(path), vclass)
+        signals = tuple(
+            SignalLink(tls, index, lid, to, slot, len(links))
+            for lid, links in controlled.items()
+            for slot, (_, index, tls, to) in enumerate(sorted(links))
+        )
+        return cls(lanes, junctions, str(path), vclass, signals)
 
     def _build_segments(self) -> None:
         p0, p1, lane_no, s0 = [], [], [], []

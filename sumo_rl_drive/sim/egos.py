@@ -12,6 +12,7 @@ from sumo_rl_drive.common.frozen import fast_init
 from sumo_rl_drive.sim.junctions import JunctionView
 from sumo_rl_drive.sim.neighbours import Neighbours
 from sumo_rl_drive.sim.obstacles import Obstacle
+from sumo_rl_drive.sim.signals import NextSignal
 
 EGO_TYPE = "srd_ego"
 
@@ -65,6 +66,9 @@ class EgoReport:
         sumo_collisions: SUMO-reported collisions involving it, as (other id, type).
         junction: its current or next junction (within 50 m) and who has the right of way
             there (None: none, or a virtual ego); see :mod:`sumo_rl_drive.sim.junctions`.
+        signal: the next traffic light on its route (None: none, or a network without).
+        signals: every traffic light's state string this step (None: a network without);
+            shared by the step's reports, read-only.
     """
 
     vid: str
@@ -75,6 +79,8 @@ class EgoReport:
     obstacles: tuple[Obstacle, ...]
     sumo_collisions: tuple[tuple[str, str], ...]
     junction: JunctionView | None = None
+    signal: NextSignal | None = None
+    signals: dict[str, str] | None = None
 
 
 @fast_init

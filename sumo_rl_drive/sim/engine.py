@@ -29,6 +29,7 @@ from sumo_rl_drive.sim.permissions import EGO_VCLASS
 from sumo_rl_drive.sim.protocol import EpisodeCounters, EpisodeSpec
 from sumo_rl_drive.sim.routing import Route, Router
 from sumo_rl_drive.sim.seeding import EpisodeSeeds
+from sumo_rl_drive.sim.signals import SignalStates
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
 from sumo_rl_drive.sim.topology import Topology
 from sumo_rl_drive.sim.traffic import BackgroundTraffic
@@ -96,6 +97,7 @@ class SumoEngine(EgoTwins):
         self._egos: tuple[str, ...] = ()
         self._virtual: set[str] = set()  # egos without a SUMO twin, this episode
         self._watches: dict[str, JunctionWatch] = {}  # per ego, this episode
+        self._signals: SignalStates | None = None  # the network's traffic lights
         self._traffic_config = TrafficConfig(density=0.0)  # no traffic until configured
         self._front_config: dict[str, FrontVehicleConfig] = {}
         self._obstacle_config: dict[str, ObstacleConfig] = {}
@@ -150,6 +152,7 @@ class SumoEngine(EgoTwins):
         self._router = Router(self.api, topology)
         self._traffic = BackgroundTraffic(self.api, topology)
         self.neighbours = NeighbourQuery(self.api)
+        self._signals = SignalStates(self.api)
         self._empty = True
         self._begin_episode()
 

@@ -11,6 +11,8 @@ A foe has a claim on the junction when it is inside it, waits at its stop line, 
 stop line within :data:`CLAIM_HORIZON` at its speed. The ego has the right of way when its link
 is not red or yellow and no foe whose link the ego's must yield to has a claim. Inside the
 junction the view keeps what held when the ego entered (``entered_with_right_of_way``).
+At a traffic light a foe whose link shows red has no claim (it waits), and the view records
+whether the ego entered while its own link showed red (``ran_red``).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_rl_drive.common.frozen import fast_init
+from sumo_rl_drive.sim.signals import RED_STATES
 
 JUNCTION_RANGE = 50.0  # the next junction is watched from this far before its stop line [m]
 FOE_RANGE = 80.0  # foes are watched from this far before their stop line [m]
@@ -45,7 +48,8 @@ class JunctionFoe:
         inside: whether it is inside the junction.
         ego_yields: the ego's link must yield to its link (SUMO's junction logic).
         foe_yields: its link must yield to the ego's.
-        claim: it is inside, at its stop line, or reaches it within CLAIM_HORIZON.
+        claim: it is inside, or (its link not red) at its stop line or reaching it within
+            CLAIM_HORIZON.
     """
 
     vid: str
@@ -73,6 +77,8 @@ class JunctionView:
         right_of_way: approaching: the ego may go first now (its link not red or yellow, no
             foe it must yield to has a claim); inside: whether that held when it entered
             (None when it was not watched entering, e.g. placed inside).
+        ran_red: inside: the ego entered while its link showed red (or red-yellow) at a
+            traffic light; False approaching.
     """
 
     junction: str
@@ -82,6 +88,7 @@ class JunctionView:
     inside: bool
     foes: tuple[JunctionFoe, ...]
     right_of_way: bool | None
+    ran_red: bool = False
 
     def foe(self, vid: str) -> JunctionFoe | None:
         """The foe ``vid``, or None."""
@@ -192,6 +199,7 @@ class JunctionWatch:
         self._inside_junction = ""
         self._inside_link = ""
         self._entered_with: bool | None = None
+        self._entered_on_red = False
 
     def update(self, api: Any) -> JunctionView | None:
         """The view now: the ego's lane and next link, and the vehicles on the junction's
@@ -215,12 +223,14 @@ class JunctionWatch:
             if junction != self._inside_junction:
                 self._inside_junction = junction
                 self._entered_with = before.right_of_way if before else None
+                self._entered_on_red = before is not None and before.state in RED_STATES
             self._inside_link = lane
             link, distance, inside = lane, 0.0, True
             state = before.state if before else _state_inside(api, lane)
         else:
             self._inside_junction = ""
             self._entered_with = None
+            self._entered_on_red = False
             # the distance first: beyond JUNCTION_RANGE there is no view, whatever the links
             distance = (
                 max(logic.lane_length(api, lane) - veh.getLanePosition(self.vid), 0.0)
@@ -249,7 +259,8 @@ class JunctionWatch:
             row = self._entered_with
         else:
             row = state not in STOP_STATES and not any(f.ego_yields and f.claim for f in foes)
-        view = JunctionView(junction, link, state, distance, inside, foes, row)
+        ran_red = inside and self._entered_on_red
+        view = JunctionView(junction, link, state, distance, inside, foes, row, ran_red)
         if not inside:
             self._approach = view
         return view
@@ -261,6 +272,7 @@ class JunctionWatch:
             lane = veh.getLaneID(vid)
             if not lane:
                 return None
+            red = False
             if logic.junction(lane) == junction:
                 foe_link, distance, inside = lane, 0.0, True
             elif lane.startswith(":"):
@@ -273,12 +285,15 @@ class JunctionWatch:
                 if not links or logic.junction(str(links[0][4])) != junction:
                     return None
                 foe_link, inside = str(links[0][4]), False
+                red = str(links[0][5]) in RED_STATES  # waits at its light: no claim
             if not logic.crosses(link, foe_link):
                 return None
             speed = float(veh.getSpeed(vid))
         except api.TraCIException:
             return None  # it left the simulation
-        claim = inside or distance <= AT_STOP_LINE or distance < CLAIM_HORIZON * speed
+        claim = inside or (
+            not red and (distance <= AT_STOP_LINE or distance < CLAIM_HORIZON * speed)
+        )
         return JunctionFoe(
             vid=vid,
             distance=float(max(distance, 0.0)),

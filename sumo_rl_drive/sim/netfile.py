@@ -15,7 +15,7 @@ from xml.etree import ElementTree
 from sumo_rl_drive.common.resources import data_dir
 from sumo_rl_drive.errors import SumoRlDriveError
 
-BUNDLED_MAPS = ("highway_eight", "long_straights", "rural_junctions")
+BUNDLED_MAPS = ("highway_eight", "long_straights", "rural_junctions", "rural_junctions_lights")
 
 
 class NetworkFileError(SumoRlDriveError, ValueError):

@@ -20,6 +20,7 @@ from sumo_rl_drive.sim.front_vehicle import FrontVehicle
 from sumo_rl_drive.sim.junctions import JunctionLogic, JunctionWatch
 from sumo_rl_drive.sim.neighbours import NO_NEIGHBOURS, NeighbourQuery
 from sumo_rl_drive.sim.obstacles import Obstacles
+from sumo_rl_drive.sim.signals import SignalStates
 from sumo_rl_drive.sim.topology import Topology, road_ahead
 from sumo_rl_drive.sim.vtypes import ensure_vtype
 
@@ -48,6 +49,7 @@ class EgoTwins:
     _front_config: dict[str, FrontVehicleConfig]
     _obstacle_config: dict[str, ObstacleConfig]
     _watches: dict[str, JunctionWatch]
+    _signals: SignalStates | None
     config: SessionConfig | None
 
     @property
@@ -144,6 +146,8 @@ class EgoTwins:
                 self._revive_ego(m)  # SUMO removed the twin: put it back, then move it
                 veh.moveToXY(m.vid, m.edge, m.lane, m.x, m.y, m.angle, 2, FREE_MATCH)
         report = self.step()
+        lights = self._signals
+        states = lights.states() if lights else None
         hits: dict[str, list[tuple[str, str]]] = {}
         for collider, victim, kind in report.collisions:
             hits.setdefault(collider, []).append((victim, kind))
@@ -169,6 +173,8 @@ class EgoTwins:
                 obstacles=obstacles.obstacles() if obstacles and obstacles.active else (),
                 sumo_collisions=tuple(hits[vid]) if vid in hits else (),
                 junction=self._watch(vid).update(self.api),
+                signal=lights.next_signal(vid) if lights else None,
+                signals=states,
             )
         return EgoStep(report, out)
 

@@ -40,12 +40,12 @@ def make_one(task: str, kwargs: dict[str, Any], monitor: bool) -> gym.Env[Any, A
 
 
 def is_solo(task: str, kwargs: dict[str, Any] | None = None) -> bool:
-    """Whether ``task``'s car has no SUMO twin (``TaskConfig.solo``: its env calls no SUMO in
-    ``step``); makes the env without starting SUMO."""
+    """Whether ``task``'s car has no SUMO twin (the env's ``solo``: ``TaskConfig.solo`` on a
+    map without traffic lights; its env calls no SUMO in ``step``); makes the env without
+    starting SUMO."""
     env = gym.make(env_id(task), **(kwargs or {}))
     try:
-        config = getattr(env.unwrapped, "config", None)
-        return bool(config is not None and config.solo)
+        return bool(getattr(env.unwrapped, "solo", False))
     finally:
         env.close()
 

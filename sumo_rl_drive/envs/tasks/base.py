@@ -18,7 +18,9 @@ class TaskEnv(DrivingEnv):
     Args:
         action_type: "continuous" (Box) or "discrete" (relative control).
         render_mode: None or "rgb_array".
-        scenario: a scenario file replacing the task's own (``scenarios/<Id>.yaml``).
+        scenario: a scenario file replacing the task's own (``scenarios/<Id>.yaml``), or
+            the name of a bundled variant (``scenarios/variants/``, e.g.
+            ``"AdaptiveNavigation-lights"``).
         network: a SUMO network (.net.xml or .net.xml.gz) replacing the map; spawn points,
             routes and targets are then derived from it.
         config: a :class:`TaskConfig` instead of a scenario file.
