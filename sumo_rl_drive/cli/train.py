@@ -131,9 +131,10 @@ def add_parser(sub: Any) -> None:
         "shows, as numbers: RL at vector cost, e.g. a teacher for a pixel student)",
     )  # fmt: skip
     tr.add_argument(
-        "--scenario", metavar="FILE",
+        "--scenario", metavar="FILE|VARIANT",
         help="a scenario file replacing the task's own (sumo-rl-drive scenario new, e.g. for an "
-        "imported map); the run, its evaluations and its baseline use it",
+        "imported map) or a bundled variant's name (AdaptiveNavigation-lights); the run, its "
+        "evaluations and its baseline use it",
     )  # fmt: skip
     tr.add_argument(
         "--hyperparameters",

@@ -137,7 +137,8 @@ class RunSpec(BaseModel):
         default=None,
         description=(
             "a scenario file replacing the task's own (e.g. from `sumo-rl-drive scenario new` "
-            "for an imported map): the absolute path, checked to load as the task's scenario"
+            "for an imported map) or a bundled variant's name (e.g. AdaptiveNavigation-lights):"
+            " kept as the file's absolute path, checked to load as the task's scenario"
         ),
     )
 
@@ -162,9 +163,9 @@ class RunSpec(BaseModel):
     def _check_scenario(cls, value: str | None) -> str | None:
         if value is None:
             return None
-        from sumo_rl_drive.envs.scenario import load_scenario
+        from sumo_rl_drive.envs.scenario import load_scenario, scenario_file
 
-        path = Path(value).expanduser().resolve()
+        path = scenario_file(value).resolve()
         load_scenario(path)  # a missing or invalid file: ScenarioError with file, key, reason
         return str(path)
 

@@ -59,3 +59,11 @@ def test_a_missing_or_foreign_scenario_is_refused(tmp_path: Path, capsys: Any) -
     assert main(["train", "--task", "LaneKeeping-v0", "--scenario", str(nav),
                  "--out", str(tmp_path)]) == 2  # fmt: skip
     assert "is Navigation-v0's, not LaneKeeping-v0's" in capsys.readouterr().out
+
+
+def test_a_bundled_variant_is_given_by_name() -> None:
+    spec = RunSpec(task="AdaptiveNavigation-v0", scenario="AdaptiveNavigation-lights")
+    assert spec.scenario is not None
+    assert Path(spec.scenario).parts[-2:] == ("variants", "AdaptiveNavigation-lights.yaml")
+    with pytest.raises(ValidationError, match="not Navigation-v0's"):
+        RunSpec(task="Navigation-v0", scenario="AdaptiveNavigation-lights")
