@@ -18,6 +18,7 @@ import numpy as np
 from sumo_rl_drive.envs.actions import ActionSpec, make_action
 from sumo_rl_drive.envs.agent import EGO, EgoAgent
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.demand import check_flows
 from sumo_rl_drive.envs.errors import ResetNeededError
 from sumo_rl_drive.envs.navigator import Navigator
 from sumo_rl_drive.envs.observations import (
@@ -81,8 +82,10 @@ class TaskSim:
             isolation=sim_isolation,
             worker_timeout=sim_timeout,
             vehicle_class=config.vehicle_class,
+            route_files=tuple(Path(f).expanduser() for f in config.traffic.route_files),
         )
         self.road = SumoRoadMap.from_network(self.net_path, config.vehicle_class)
+        check_flows(self.road, config.traffic, f"network {self.net_path.name}")
         self.solo = config.solo and not self.road.signals
         """the car has no SUMO twin (``TaskConfig.solo`` on a map without traffic lights: a
         map with lights runs SUMO for them, and the car's twin sees its next signal)"""

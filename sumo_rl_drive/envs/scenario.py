@@ -12,10 +12,11 @@ from pydantic import ValidationError
 from sumo_rl_drive.common.resources import data_dir
 from sumo_rl_drive.common.yaml_files import read_mapping
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.demand import check_flows, resolve_route_files
 from sumo_rl_drive.envs.spawn import SpawnError, resolve_spawns
 from sumo_rl_drive.errors import SumoRlDriveError
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
-from sumo_rl_drive.sim.errors import NetworkFileError, UnknownIdError
+from sumo_rl_drive.sim.errors import NetworkFileError, RouteNotFoundError, UnknownIdError
 from sumo_rl_drive.sim.netfile import resolve_network
 from sumo_rl_drive.sim.permissions import check_vclass
 
@@ -102,6 +103,12 @@ def load_scenario(path: str | os.PathLike[str], check_network: bool = True) -> T
                 reason = f"{reason} (got {_short(err['input'])})"
             problems.append(f"  {key}: {reason}")
         raise ScenarioError(f"{p}: invalid scenario:\n" + "\n".join(problems)) from None
+    if config.traffic.route_files:  # relative to the scenario file's folder
+        files, missing = resolve_route_files(config.traffic, p.parent)
+        if missing:
+            raise ScenarioError(f"{p}: invalid scenario:\n" + "\n".join(f"  {m}" for m in missing))
+        traffic = config.traffic.model_copy(update={"route_files": files})
+        config = config.model_copy(update={"traffic": traffic})
     if check_network:
         _check_network(config, p)
     return config
@@ -183,3 +190,7 @@ def _check_network(config: TaskConfig, path: Path) -> None:
         resolve_spawns(road, config.spawn, f"network {net.name}", derive=False)
     except SpawnError as exc:
         raise refuse("spawn", str(exc)) from None
+    try:
+        check_flows(road, config.traffic, f"network {net.name}")
+    except (UnknownIdError, RouteNotFoundError) as exc:
+        raise refuse("traffic.flows", str(exc)) from None

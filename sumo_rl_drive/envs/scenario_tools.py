@@ -23,10 +23,11 @@ from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 
 from sumo_rl_drive.envs.config import TaskConfig
+from sumo_rl_drive.envs.demand import check_flows, flow_warnings
 from sumo_rl_drive.envs.scenario import ScenarioError, load_scenario, scenario_path
 from sumo_rl_drive.envs.spawn import SpawnError, spawn_capacity, task_spawns
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
-from sumo_rl_drive.sim.errors import NetworkFileError
+from sumo_rl_drive.sim.errors import NetworkFileError, RouteNotFoundError, UnknownIdError
 from sumo_rl_drive.sim.netfile import resolve_network
 from sumo_rl_drive.sim.permissions import check_vclass
 
@@ -43,6 +44,15 @@ def _model_of(annotation: Any) -> type[BaseModel] | None:
     if isinstance(annotation, type) and issubclass(annotation, BaseModel):
         return annotation
     if get_origin(annotation) in (typing.Union, types.UnionType):
+        for arg in get_args(annotation):
+            if isinstance(arg, type) and issubclass(arg, BaseModel):
+                return arg
+    return None
+
+
+def _item_model(annotation: Any) -> type[BaseModel] | None:
+    """The pydantic model of a tuple or list field's items, else None."""
+    if get_origin(annotation) in (tuple, list):
         for arg in get_args(annotation):
             if isinstance(arg, type) and issubclass(arg, BaseModel):
                 return arg
@@ -78,6 +88,8 @@ def _scalar(value: Any) -> str:
         return str(value)
     if isinstance(value, list | tuple):
         return "[" + ", ".join(_scalar(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {_scalar(v)}" for k, v in value.items()) + "}"
     text = str(value)
     plain = text and all(c.isalnum() or c in "-_./" for c in text) and text[0] not in "-."
     return (
@@ -130,6 +142,13 @@ def _emit(
             _emit(sub, example, indent + 1, out, prefix="# ")
         else:
             out.append(f"{prefix}{pad}{name}: {_scalar(value)}")
+            item = _item_model(field.annotation)
+            if item is not None and not value:  # an empty list of settings: show one
+                example = {
+                    k: (k.upper() if f.is_required() else f.get_default())
+                    for k, f in item.model_fields.items()
+                }
+                out.append(f"{prefix}{pad}# each item: {_scalar(example)}")
 
 
 def scenario_template(
@@ -179,6 +198,7 @@ def _warnings(config: TaskConfig, road: SumoRoadMap, spawns: list[tuple[str, flo
             f"free flow (jammed at {jam:.0f}; over {FREE_FLOW_SHARE * jam:.0f} SUMO's cars "
             "queue): lower traffic.density or traffic.count"
         )
+    out += flow_warnings(road, t)
     if config.agents is not None:
         fits = spawn_capacity(road, spawns, config.agents.min_gap)
         if fits < config.agents.max_agents:
@@ -208,10 +228,11 @@ def check_scenario(path: str | os.PathLike[str]) -> ScenarioCheck:
         net = resolve_network(config.network)
         road = SumoRoadMap.from_network(net, config.vehicle_class)
         spawns = task_spawns(road, config, f"network {net.name}", derive=config.spawn.lane is None)
+        check_flows(road, config.traffic, f"network {net.name}")
     except ScenarioError as exc:
         return ScenarioCheck(p, (str(exc),), ())
-    except (NetworkFileError, SpawnError) as exc:
-        key = "network" if isinstance(exc, NetworkFileError) else "spawn"
+    except (NetworkFileError, SpawnError, UnknownIdError, RouteNotFoundError) as exc:
+        key = {NetworkFileError: "network", SpawnError: "spawn"}.get(type(exc), "traffic.flows")
         return ScenarioCheck(p, (f"{p}: invalid scenario:\n  {key}: {exc}",), ())
     return ScenarioCheck(p, (), tuple(_warnings(config, road, spawns)))
 

@@ -72,8 +72,45 @@ class SessionConfig(_Frozen):
         return check_vclass(value)
 
 
+VehicleKind = Literal["car", "truck", "bus", "motorcycle"]
+VEHICLE_KINDS: tuple[VehicleKind, ...] = ("car", "truck", "bus", "motorcycle")
+"""Kinds of background vehicle: car is a copy of SUMO's default car with the traffic's
+``length`` and ``width``; the others are SUMO's own vTypes of the classes truck, bus and
+motorcycle (their class defaults: 7.1, 12 and 2.2 m long; ``sim/vtypes.add.xml``)."""
+
+
+def _cars_only() -> dict[VehicleKind, float]:
+    return {"car": 1.0}
+
+
+class FlowConfig(_Frozen):
+    """Vehicles entering the map at a rate, driven by SUMO along a route.
+
+    ``edges``: one edge, where they enter, each then bound for a random reachable edge; two or
+    more: they enter on the first and SUMO routes them through each listed edge in turn to the
+    last, where they leave (adjacent edges: the route as given).
+    """
+
+    edges: tuple[str, ...] = Field(
+        min_length=1, description="entry edge [, via ..., exit edge] (SUMO edge ids)"
+    )
+    rate: float = Field(gt=0.0, le=10000.0, description="mean vehicles per hour [veh/h]")
+    kind: VehicleKind | None = Field(
+        default=None, description="vehicle kind of all of them (None: drawn from the mix)"
+    )
+    begin: float = Field(default=0.0, ge=0.0, description="first entries from [s]")
+    end: float | None = Field(default=None, gt=0.0, description="no entries after [s] (None)")
+
+    @model_validator(mode="after")
+    def _ok(self) -> FlowConfig:
+        if self.end is not None and self.end <= self.begin:
+            raise ValueError(f"end ({self.end}) must come after begin ({self.begin})")
+        return self
+
+
 class TrafficConfig(_Frozen):
-    """Background traffic on random routes over the whole map, driven by SUMO's models."""
+    """Background traffic driven by SUMO's models: vehicles kept at a density on random routes
+    over the whole map, flows entering at given rates, and SUMO route files as they are."""
 
     density: float = Field(
         default=2.0, ge=0.0, le=100.0, description="vehicles per km of lane [veh/km/lane]"
@@ -93,13 +130,41 @@ class TrafficConfig(_Frozen):
     speed_factor_std: float = Field(
         default=0.1, ge=0.0, le=0.5, description="spread of desired speed / speed limit [-]"
     )
-    length: float = Field(default=4.6, gt=0.5, le=20.0, description="vehicle length [m]")
-    width: float = Field(default=1.8, gt=0.5, le=3.0, description="vehicle width [m]")
+    length: float = Field(default=4.6, gt=0.5, le=20.0, description="car length [m]")
+    width: float = Field(default=1.8, gt=0.5, le=3.0, description="car width [m]")
+    mix: dict[VehicleKind, float] = Field(
+        default_factory=_cars_only,
+        description="shares of the vehicle kinds (car, truck, bus, motorcycle) [-]",
+    )
+    flows: tuple[FlowConfig, ...] = Field(
+        default=(), description="vehicles entering at rates, on top of the density"
+    )
+    route_files: tuple[str, ...] = Field(
+        default=(),
+        description=(
+            "SUMO route files (.rou.xml) loaded as they are (their vehicles, flows and vTypes; "
+            "a path relative to the scenario file's folder)"
+        ),
+    )
+
+    @field_validator("mix")
+    @classmethod
+    def _shares(cls, value: dict[VehicleKind, float]) -> dict[VehicleKind, float]:
+        if any(v < 0.0 for v in value.values()) or sum(value.values()) <= 0.0:
+            raise ValueError(f"shares must be >= 0 with a positive sum, got {value}")
+        return value
 
     @property
     def empty(self) -> bool:
         """Whether this configuration puts no vehicle on the road."""
-        return self.count == 0 or (self.count is None and self.density == 0.0)
+        kept = self.count == 0 or (self.count is None and self.density == 0.0)
+        return kept and not self.flows and not self.route_files
+
+    def kinds(self) -> tuple[tuple[VehicleKind, ...], tuple[float, ...]]:
+        """The kinds with a positive share and their shares, normalised (summing to 1)."""
+        kinds = tuple(k for k in VEHICLE_KINDS if self.mix.get(k, 0.0) > 0.0)
+        total = sum(self.mix[k] for k in kinds)
+        return kinds, tuple(self.mix[k] / total for k in kinds)
 
     def target_count(self, total_lane_length: float) -> int:
         """Number of vehicles to keep on a network with ``total_lane_length`` [m]."""

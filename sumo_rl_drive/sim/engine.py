@@ -34,6 +34,7 @@ from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env
 from sumo_rl_drive.sim.topology import Topology
 from sumo_rl_drive.sim.traffic import BackgroundTraffic
 from sumo_rl_drive.sim.twins import EgoTwins
+from sumo_rl_drive.sim.vtypes import vtypes_file
 
 
 def sumo_args(config: SessionConfig, seed: int) -> list[str]:
@@ -66,8 +67,8 @@ def sumo_args(config: SessionConfig, seed: int) -> list[str]:
         args += ["--lateral-resolution", f"{config.lateral_resolution}"]
     if config.route_files:
         args += ["-r", ",".join(str(p) for p in config.route_files)]
-    if config.additional_files:
-        args += ["-a", ",".join(str(p) for p in config.additional_files)]
+    # our background kinds' vTypes first (a user's file may define its own)
+    args += ["-a", ",".join(str(p) for p in (vtypes_file(), *config.additional_files))]
     args += list(config.extra_args)
     return args
 
@@ -239,7 +240,7 @@ class SumoEngine(EgoTwins):
         self._virtual = set()
         self._watches = {}
         self.traffic.configure(self._traffic_config)
-        self.traffic.reset(self.seeds.rng("traffic"), ())
+        self.traffic.reset(self.seeds.rng("traffic"), (), self.seeds.rng("traffic.flows"))
 
     def close(self) -> None:
         self._clean.close()

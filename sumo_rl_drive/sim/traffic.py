@@ -1,4 +1,5 @@
-"""Background traffic: SUMO-driven vehicles on random routes, topped up as they leave."""
+"""Background traffic: SUMO-driven vehicles on random routes, topped up as they leave, of the
+kinds of the traffic's mix, and the flows entering at rates (:mod:`sumo_rl_drive.sim.flows`)."""
 
 from __future__ import annotations
 
@@ -7,9 +8,10 @@ from typing import Any
 
 import numpy as np
 
-from sumo_rl_drive.sim.config import TrafficConfig
+from sumo_rl_drive.sim.config import TrafficConfig, VehicleKind
+from sumo_rl_drive.sim.flows import Flows
 from sumo_rl_drive.sim.topology import Topology
-from sumo_rl_drive.sim.vtypes import ensure_vtype
+from sumo_rl_drive.sim.vtypes import KIND_TYPES, ensure_vtype
 
 BACKGROUND_TYPE = "srd_background"
 PREFIX = "bg."
@@ -34,6 +36,10 @@ class BackgroundTraffic:
     street it could not leave (the part is strongly connected) and none on a dead end. A vehicle
     near the end of its route gets a new random destination, so on closed maps vehicles roam;
     where they do leave the map, new ones replace them.
+
+    Each vehicle's kind is drawn from the mix (only where it holds more than one kind, so a
+    car-only mix draws what it always drew); trucks, buses and motorcycles are SUMO's own
+    vTypes and route by their own permissions.
     """
 
     def __init__(self, api: Any, topology: Topology) -> None:
@@ -54,15 +60,32 @@ class BackgroundTraffic:
         self._weights = weights / weights.sum()
         self._type_ready = False
         self._step_length: float | None = None  # SUMO's step [s], asked once per episode
+        self._kinds: tuple[VehicleKind, ...] = ("car",)
+        self._shares = np.ones(1)
+        self.flows = Flows(api, self.type_of, self.draw_kind, self._edges)
 
     # ------------------------------------------------------------------ lifecycle
     def configure(self, config: TrafficConfig) -> None:
         """Use ``config`` from the next reset on."""
         self.config = config
+        kinds, shares = config.kinds()
+        self._kinds, self._shares = kinds, np.array(shares)
 
-    def reset(self, rng: np.random.Generator, egos: tuple[str, ...] = ()) -> None:
-        """Start an episode: forget old vehicles (the simulation was reloaded) and populate."""
+    def reset(
+        self,
+        rng: np.random.Generator,
+        egos: tuple[str, ...] = (),
+        flow_rng: np.random.Generator | None = None,
+    ) -> None:
+        """Start an episode: forget old vehicles (the simulation was reloaded) and populate;
+        ``flow_rng``: the flows' own random stream (default: a child of ``rng``'s seed, which
+        leaves ``rng``'s draws as they were)."""
         self.rng = rng
+        if flow_rng is None:
+            seq = rng.bit_generator.seed_seq
+            assert isinstance(seq, np.random.SeedSequence)
+            flow_rng = np.random.default_rng(seq.spawn(1)[0])
+        self.flows.reset(self.config.flows, flow_rng, self.config.speed_factor_std)
         self.ids = set()
         self.stats = TrafficStats()
         self._counter = 0
@@ -83,28 +106,44 @@ class BackgroundTraffic:
         return self.config.target_count(self.topo.total_lane_length())
 
     def count(self) -> int:
-        """Background vehicles in the simulation or waiting for insertion."""
-        return len(self.ids)
+        """Background vehicles in the simulation or waiting for insertion (flows' too)."""
+        return len(self.ids) + len(self.flows.ids)
 
     def vehicle_ids(self) -> list[str]:
-        return sorted(self.ids)
+        return sorted(self.ids | self.flows.ids)
+
+    def type_of(self, kind: VehicleKind) -> str:
+        """The vType id of a vehicle kind (made ready for this episode)."""
+        self._ensure_type()
+        return BACKGROUND_TYPE if kind == "car" else KIND_TYPES[kind]
+
+    def draw_kind(self, rng: np.random.Generator) -> VehicleKind:
+        """A kind drawn from the mix (no draw where it holds one kind)."""
+        if len(self._kinds) == 1:
+            return self._kinds[0]
+        return self._kinds[int(rng.choice(len(self._kinds), p=self._shares))]
 
     # ------------------------------------------------------------------ per step
     def after_step(self, arrived: tuple[str, ...], now: float | None = None) -> None:
         """Book-keeping after a simulation step: drop arrived vehicles, extend routes, top up;
         ``now``: the simulation time [s] when the caller has it (else read here)."""
-        if not self.ids and self.config.empty:
+        if not self.ids and not self.flows.ids and self.config.empty:
             return  # no traffic, none to come
         for vid in arrived:
             if vid in self.ids:
                 self.ids.discard(vid)
                 self.stats.arrived += 1
-        if not self.ids and self.target() == 0:
+            elif vid in self.flows.ids:
+                self.stats.arrived += 1
+        flows = self.flows
+        if not self.ids and self.target() == 0 and not flows.flows and not flows.ids:
             return
         if self._step_length is None:
             self._step_length = self.api.simulation.getDeltaT()
         if now is None:
             now = self.api.simulation.getTime()
+        if flows.flows or flows.ids:
+            self.stats.spawned += flows.after_step(now, self._step_length, arrived)
         step = round(now / self._step_length)
         if step % 10 == 0:
             self._resync()
@@ -121,6 +160,9 @@ class BackgroundTraffic:
             self.api, BACKGROUND_TYPE, cfg.length, cfg.width, (40, 120, 220, 255),
             imperfection=cfg.sigma,
         )  # fmt: skip
+        for kind, vtype in KIND_TYPES.items():  # SUMO's own (sim/vtypes.add.xml)
+            if kind in self._kinds or any(f.kind == kind for f in cfg.flows):
+                self.api.vehicletype.setImperfection(vtype, cfg.sigma)
         self._type_ready = True
 
     def _ego_positions(self) -> np.ndarray:
@@ -146,12 +188,12 @@ class BackgroundTraffic:
             else:
                 self.stats.failed_spawns += 1
 
-    def _random_destination(self, origin: str) -> list[str] | None:
+    def _random_destination(self, origin: str, vtype: str = "") -> list[str] | None:
         for _ in range(5):
             dest = self._edges[int(self.rng.integers(len(self._edges)))]
             if dest == origin:
                 continue
-            route = self.api.simulation.findRoute(origin, dest)
+            route = self.api.simulation.findRoute(origin, dest, vtype)
             if route.edges:
                 return list(route.edges)
         return None
@@ -167,7 +209,9 @@ class BackgroundTraffic:
             xy = np.asarray(self.api.simulation.convert2D(origin, pos, lane_index))
             if np.min(np.linalg.norm(egos - xy, axis=1)) < self.config.min_spawn_distance:
                 return False
-        edges = self._random_destination(origin)
+        kind = self.draw_kind(self.rng)
+        vtype = self.type_of(kind)
+        edges = self._random_destination(origin, "" if kind == "car" else vtype)
         if edges is None:
             return False
         vid = f"{PREFIX}{self._counter}"
@@ -175,15 +219,20 @@ class BackgroundTraffic:
         rid = f"{PREFIX}route.{vid}"
         self.api.route.add(rid, edges)
         speed_factor = float(np.clip(self.rng.normal(1.0, self.config.speed_factor_std), 0.6, 1.4))
-        self.api.vehicle.add(
-            vid,
-            rid,
-            typeID=BACKGROUND_TYPE,
-            depart="now",
-            departLane=str(lane_index),
-            departPos=f"{pos:.2f}",
-            departSpeed="max",
-        )
+        try:
+            self.api.vehicle.add(
+                vid,
+                rid,
+                typeID=vtype,
+                depart="now",
+                departLane=str(lane_index),
+                departPos=f"{pos:.2f}",
+                departSpeed="max",
+            )
+        except self.api.TraCIException:
+            if kind == "car":
+                raise
+            return False  # a lane the kind may not use
         self.api.vehicle.setSpeedFactor(vid, speed_factor)
         self.ids.add(vid)
         self.stats.spawned += 1
@@ -193,6 +242,7 @@ class BackgroundTraffic:
         """Forget vehicles SUMO dropped (insertion gave up, teleported off the map)."""
         alive = set(self.api.vehicle.getIDList()) | set(self.api.simulation.getPendingVehicles())
         self.ids &= alive
+        self.flows.resync(alive)
 
     def _extend_routes(self) -> None:
         veh = self.api.vehicle
@@ -205,6 +255,8 @@ class BackgroundTraffic:
                 continue
             route = veh.getRoute(vid)
             if index >= len(route) - 2:
-                tail = self._random_destination(route[-1])
+                vtype = veh.getTypeID(vid)
+                own = "" if vtype == BACKGROUND_TYPE else vtype
+                tail = self._random_destination(route[-1], own)
                 if tail:
                     veh.setRoute(vid, list(route[index:]) + tail[1:])

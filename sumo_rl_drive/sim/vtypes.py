@@ -3,7 +3,17 @@ obstacles), copied from SUMO's default car and set up in one place."""
 
 from __future__ import annotations
 
+from importlib import resources
+from pathlib import Path
 from typing import Any
+
+KIND_TYPES = {"truck": "srd_truck", "bus": "srd_bus", "motorcycle": "srd_motorcycle"}
+"""vType id of each background kind but the car (defined in :func:`vtypes_file`)."""
+
+
+def vtypes_file() -> Path:
+    """The additional file defining :data:`KIND_TYPES` (SUMO's class defaults)."""
+    return Path(str(resources.files("sumo_rl_drive.sim") / "vtypes.add.xml"))
 
 
 def ensure_vtype(

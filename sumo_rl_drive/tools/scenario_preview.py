@@ -1,6 +1,7 @@
 """``sumo-rl-drive scenario preview``: a scenario drawn before training on it. The map with the
 spawn points, a sample of episodes' routes and targets (navigation), the roads background
-traffic departs on, and the ego's first observation of the first sample episode."""
+traffic departs on, where flows enter (with their rates), the traffic lights' stop lines, and
+the ego's first observation of the first sample episode."""
 
 from __future__ import annotations
 
@@ -57,12 +58,20 @@ def preview(scenario: str | os.PathLike[str], out: str | os.PathLike[str], dpi: 
     span = max(xmax - xmin, ymax - ymin, 1.0)
     fig, (ax, side) = plt.subplots(1, 2, figsize=(15, 7.5), width_ratios=(2, 1))
     draw_network(ax, net, span)
-    if not config.traffic.empty:
+    t = config.traffic
+    if t.count != 0 and (t.count is not None or t.density > 0.0):
         through = through_roads(road)
         for lane in road.lanes.values():
             if not lane.internal and lane.road in through:
                 ax.plot(*lane.shape[:, :2].T, color="#e0a000", lw=2.5, alpha=0.6, zorder=7)
         ax.plot([], [], color="#e0a000", lw=2.5, label="background traffic departs here")
+    for i, flow in enumerate(t.flows):
+        entry = road.lane(f"{flow.edges[0]}_{_first_lane(road, flow.edges[0])}").shape[:, :2]
+        ax.plot(*entry.T, color="#00b8c8", lw=4, zorder=8, label="flows enter" if i == 0 else None)
+        ax.annotate(f"{flow.rate:g} veh/h", entry[0], fontsize=7, color="#007f8a", zorder=12)
+    if road.signals:
+        ends = np.array([road.lanes[s.lane].shape[-1, :2] for s in road.signals])
+        ax.scatter(*ends.T, marker="s", s=10, color="#ff00ff", zorder=8, label="traffic lights")
     pts = np.array([road.point_at(lane, s)[:2] for lane, s in core.spawns])
     ax.scatter(*pts.T, s=12, color="#1f77b4", zorder=8, label=f"{len(pts)} spawn points")
     for i, edges in enumerate(routes):
