@@ -18,24 +18,12 @@ import sumo
 
 from sumo_rl_drive.cli import main
 from sumo_rl_drive.envs.scenario import load_scenario
-from tests.helpers.networks import write_osm
+from tests.helpers.networks import town_with_lights, write_osm
 from tests.helpers.serving import agrees
 from tests.maps.test_importer import write_xodr
 
 GAME = Path(os.path.dirname(sumo.__file__)) / "tools" / "game"
 STREET = {"highway": "residential"}
-
-
-def town_with_lights(path: Path) -> Path:
-    """4 x 4 crossings 150 m apart (3 x 3 blocks), two-way residential streets, traffic
-    signals at the four inner crossings."""
-    nodes = {10 * i + j: (150.0 * i, 150.0 * j) for i in range(4) for j in range(4)}
-    ways: list[tuple[list[int], dict[str, str]]] = []
-    for k in range(4):
-        ways.append(([10 * i + k for i in range(4)], STREET))
-        ways.append(([10 * k + j for j in range(4)], STREET))
-    signals = {n: {"highway": "traffic_signals"} for n in (11, 12, 21, 22)}
-    return write_osm(path, nodes, ways, signals)
 
 
 def one_way_grid(path: Path) -> Path:

@@ -9,6 +9,7 @@ from typing import Any
 
 from sumo_rl_drive.cli.common import console
 from sumo_rl_drive.errors import ConfigError
+from sumo_rl_drive.maps.corners import CORNER_RADIUS
 
 
 def _cmd_networks_build(args: argparse.Namespace) -> int:
@@ -56,6 +57,7 @@ def _cmd_networks_import(args: argparse.Namespace) -> int:
         tls=args.tls,
         bbox=parse_bbox(args.bbox),
         overwrite=args.overwrite,
+        corner_radius=args.corner_radius,
     )
     console.print(f"imported {result.source} -> {result.folder}")
     for path in (*result.plain_xml, result.netccfg, result.net, result.overview):
@@ -65,6 +67,11 @@ def _cmd_networks_import(args: argparse.Namespace) -> int:
         f"for vclass {result.vclass}; netconvert took {result.netconvert_s:.2f} s "
         f"(import {result.import_s:.2f} s, build {result.build_s:.2f} s)"
     )
+    if result.corners_rounded:
+        console.print(
+            f"  {result.corners_rounded} sharp corners inside edges rounded "
+            f"(radius {args.corner_radius:g} m; --corner-radius 0 keeps them)"
+        )
     from sumo_rl_drive.envs.serves import write_report
 
     summary = write_report(result.net, result.vclass, result.folder / "report.md")
@@ -116,6 +123,11 @@ def add_parser(sub: Any) -> None:
     )
     i.add_argument("--bbox", help="OSM only: keep roads within W,S,E,N (degrees lon/lat)")
     i.add_argument("--overwrite", action="store_true", help="replace an existing NAME folder")
+    i.add_argument(
+        "--corner-radius", type=float, default=CORNER_RADIUS, metavar="M",
+        help="OSM only: corners inside an edge turning by over 30 degrees become arcs of this "
+        "radius [m], so a car can drive them (0: kept sharp)",
+    )  # fmt: skip
     i.set_defaults(func=_cmd_networks_import)
     c = net_sub.add_parser(
         "check", help="which tasks a network serves (and why not), its lanes, junctions, lights"

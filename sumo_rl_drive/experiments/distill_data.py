@@ -135,12 +135,39 @@ class Dataset:
             merged = new
         self.arrays = {name: array[-self.cap :] for name, array in merged.items()}
 
-    def batches(self, batch_size: int, rng: np.random.Generator) -> Iterator[np.ndarray]:
+    def batches(
+        self, batch_size: int, rng: np.random.Generator, balance: float = 0.0
+    ) -> Iterator[np.ndarray]:
         """The row indices of one epoch, shuffled by ``rng``, in batches of ``batch_size`` (the
-        last one may be smaller)."""
-        order = rng.permutation(len(self))
+        last one may be smaller); with ``balance`` > 0 drawn (as many, with replacement) with
+        the weights of :meth:`label_weights`."""
+        if balance > 0.0 and len(self):
+            order = rng.choice(len(self), size=len(self), p=self.label_weights(balance))
+        else:
+            order = rng.permutation(len(self))
         for start in range(0, len(order), batch_size):
             yield order[start : start + batch_size]
+
+    def label_weights(self, balance: float, bins: int = 10) -> np.ndarray:
+        """Per row, a sampling probability that makes rare labels common: the inverse
+        frequency of the row's label bin, to the power ``balance`` (0: uniform, 1: every bin
+        drawn alike). Discrete labels are their own bins; continuous ones are binned per
+        channel into ``bins`` equal widths over [-1, 1] (the action range), the bins of the
+        channels combined. A lane change or a turn, a few rows among many of straight driving,
+        is then seen as often as the straight driving is."""
+        labels = self.arrays["label"]
+        if labels.dtype.kind in "iu":
+            keys = labels.reshape(len(labels), -1)[:, 0].astype(np.int64)
+        else:
+            cells = np.clip(((labels.reshape(len(labels), -1) + 1.0) / 2.0 * bins), 0, bins - 1)
+            cells = cells.astype(np.int64)
+            keys = np.zeros(len(labels), dtype=np.int64)
+            for c in range(cells.shape[1]):
+                keys = keys * bins + cells[:, c]
+        _, inverse, counts = np.unique(keys, return_inverse=True, return_counts=True)
+        w = counts[inverse].astype(np.float64) ** -balance
+        out: np.ndarray = w / w.sum()
+        return out
 
     def transitions(self) -> Iterator[tuple[int, int]]:
         """``(row, next_row)`` of every row whose next observation is known: the episode went

@@ -57,8 +57,9 @@ def sync_targets(model: Any) -> None:
 def fit_student(
     model: Any, algo: str, data: Dataset, spec: DistillSpec, rng: np.random.Generator
 ) -> float:
-    """Train the student ``spec.epochs`` passes over ``data`` (a fresh Adam); returns the mean
-    loss of the last epoch's batches. The actor's features extractor is trained too: a shared
+    """Train the student ``spec.epochs`` passes over ``data`` (a fresh Adam; rows drawn
+    balanced by label with ``spec.balance``); returns the mean loss of the last epoch's
+    batches. The actor's features extractor is trained too: a shared
     extractor that the actor normally reads without gradient (``detach_features``) is
     unfrozen for this."""
     import torch as th
@@ -77,7 +78,7 @@ def fit_student(
     try:
         for _ in range(spec.epochs):
             losses = []
-            for index in data.batches(spec.batch_size, rng):
+            for index in data.batches(spec.batch_size, rng, spec.balance):
                 obs, _ = policy.obs_to_tensor(data.observations(index))
                 target = th.as_tensor(labels[index], device=policy.device)
                 out = forward(obs)

@@ -79,6 +79,15 @@ class DistillSpec(BaseModel):
             "last value repeats); the student's deterministic action otherwise"
         ),
     )
+    balance: float = Field(
+        default=0.0,
+        ge=0.0,
+        le=1.0,
+        description=(
+            "rows drawn by the inverse frequency of their label's bin to this power (0: "
+            "uniform; 1: a rare label, e.g. a lane change, as often as straight driving) [-]"
+        ),
+    )
     dataset_cap: PositiveInt = Field(
         default=50_000, description="rows kept in the aggregated data set (oldest dropped) [rows]"
     )

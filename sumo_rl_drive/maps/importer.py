@@ -30,6 +30,7 @@ from typing import Literal
 from xml.etree import ElementTree
 
 from sumo_rl_drive.errors import ConfigError, SumoRlDriveError
+from sumo_rl_drive.maps.corners import CORNER_RADIUS, round_corners
 from sumo_rl_drive.maps.overview import render_overview
 from sumo_rl_drive.sim.permissions import check_vclass
 from sumo_rl_drive.sim.sumo_home import ensure_sumo_home_env, sumo_binary
@@ -84,6 +85,8 @@ class ImportResult:
         edges: roads (one per direction; internal junction edges not counted) of ``net``.
         lanes: lanes of those edges.
         traffic_lights: traffic-light programs (``<tlLogic>``) of ``net``.
+        corners_rounded: sharp corners inside OSM edges rounded into arcs
+            (:mod:`sumo_rl_drive.maps.corners`).
         import_s: wall time of netconvert's import of the source [s].
         build_s: wall time of netconvert's build of ``net`` from the plain XML [s].
     """
@@ -101,6 +104,7 @@ class ImportResult:
     edges: int
     lanes: int
     traffic_lights: int
+    corners_rounded: int
     import_s: float
     build_s: float
 
@@ -263,6 +267,7 @@ def import_network(
     tls: TlsMode = "keep",
     bbox: tuple[float, float, float, float] | None = None,
     overwrite: bool = False,
+    corner_radius: float = CORNER_RADIUS,
 ) -> ImportResult:
     """Import ``source`` (OpenStreetMap or OpenDRIVE) into the map folder ``out_root/name``.
 
@@ -275,6 +280,9 @@ def import_network(
             netconvert finds fit, or ``none`` at all.
         bbox: (west, south, east, north) [degrees lon/lat]: keep only OSM roads within it.
         overwrite: replace an existing ``out_root/name`` (otherwise refused).
+        corner_radius: OSM only: corners inside an edge that turn by more than 30 degrees
+            become arcs of this radius [m] (smaller between short segments), so a car can
+            drive them; 0 keeps them sharp.
 
     Raises:
         MapImportError: a bad argument, a file netconvert refuses, no road the vehicle class
@@ -307,6 +315,7 @@ def import_network(
                 + (f" within {bbox}" if bbox else "")
                 + "; choose the class its roads admit with --vclass (e.g. vip on a race track)"
             )
+        corners = round_corners(edg, corner_radius) if kind == "osm" else 0
         note = (
             f"{name}: imported from {source.name} by sumo-rl-drive networks import "
             f"(vclass {vclass}, traffic lights {tls}); builds {name}.net.xml from the plain XML"
@@ -338,6 +347,7 @@ def import_network(
         edges=edges,
         lanes=lanes,
         traffic_lights=lights,
+        corners_rounded=corners,
         import_s=import_s,
         build_s=build_s,
     )

@@ -317,3 +317,24 @@ def test_the_baseline_teacher_of_obstacle_avoidance_reacts_within_the_students_v
     finally:
         env.close()
     assert make_teacher("baseline", TASK).identity() == {"kind": "baseline", "task": TASK}
+
+
+def test_balanced_batches_draw_rare_labels_as_often_as_common_ones() -> None:
+    """900 rows of straight driving (steer 0) and 100 of a lane change (steer 0.3): balance 1
+    draws both about equally, balance 0 keeps the epoch a permutation (as before)."""
+    from sumo_rl_drive.experiments.distill_data import Dataset
+
+    labels = np.zeros((1000, 1), np.float32)
+    labels[900:] = 0.3
+    data = Dataset(1000, {"label": labels, "reward": np.zeros(1000, np.float32)})
+    rng = np.random.default_rng(0)
+    w = data.label_weights(1.0)
+    assert w.sum() == pytest.approx(1.0)
+    assert w[950] == pytest.approx(9 * w[0])
+    drawn = np.concatenate(list(data.batches(64, rng, balance=1.0)))
+    assert len(drawn) == 1000
+    assert 0.4 < float((drawn >= 900).mean()) < 0.6
+    plain = np.concatenate(list(data.batches(64, rng)))
+    assert sorted(plain.tolist()) == list(range(1000))
+    discrete = Dataset(10, {"label": np.array([0] * 8 + [3, 3]), "reward": np.zeros(10)})
+    assert discrete.label_weights(1.0)[9] == pytest.approx(4 * discrete.label_weights(1.0)[0])

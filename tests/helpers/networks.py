@@ -157,6 +157,18 @@ def town_osm(path: Path) -> Path:
     return write_osm(path, nodes, ways, node_tags)
 
 
+def town_with_lights(path: Path) -> Path:
+    """4 x 4 crossings 150 m apart (3 x 3 blocks), two-way residential streets, traffic
+    signals at the four inner crossings."""
+    nodes = {10 * i + j: (150.0 * i, 150.0 * j) for i in range(4) for j in range(4)}
+    ways: list[tuple[list[int], dict[str, str]]] = []
+    for k in range(4):
+        ways.append(([10 * i + k for i in range(4)], _road("residential")))
+        ways.append(([10 * k + j for j in range(4)], _road("residential")))
+    signals = {n: {"highway": "traffic_signals"} for n in (11, 12, 21, 22)}
+    return write_osm(path, nodes, ways, signals)
+
+
 def long_road_osm(path: Path) -> Path:
     """A 2.4 km straight country road (four lanes, sidewalks, cycle lanes) and what lies
     beside it: a footway and a railway alongside, a footway across it, a cycleway off it, a
