@@ -20,6 +20,7 @@ import numpy as np
 
 from sumo_rl_drive.sim.config import FlowConfig, VehicleKind
 from sumo_rl_drive.sim.errors import SumoCommandError
+from sumo_rl_drive.sim.vtypes import draw_speed_factor
 
 PREFIX = "flow"
 MAX_WAITING = 5  # a flow's vehicles waiting for insertion at most
@@ -66,7 +67,7 @@ class Flows:
         self, flows: tuple[FlowConfig, ...], rng: np.random.Generator, speed_factor_std: float
     ) -> None:
         """Start an episode with ``flows`` (the simulation was reloaded); each vehicle's speed
-        factor is drawn from N(1, ``speed_factor_std``), clipped to [0.6, 1.4]."""
+        factor is drawn by :func:`~sumo_rl_drive.sim.vtypes.draw_speed_factor`."""
         self.flows = flows
         self.rng = rng
         self.speed_factor_std = speed_factor_std
@@ -146,8 +147,7 @@ class Flows:
             )  # fmt: skip
         except self.api.TraCIException:
             return False  # e.g. a kind its first lane does not admit
-        factor = float(np.clip(self.rng.normal(1.0, self.speed_factor_std), 0.6, 1.4))
-        self.api.vehicle.setSpeedFactor(vid, factor)
+        self.api.vehicle.setSpeedFactor(vid, draw_speed_factor(self.rng, self.speed_factor_std))
         self.ids.add(vid)
         self.stats.entered[i] += 1
         return True

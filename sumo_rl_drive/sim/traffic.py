@@ -11,7 +11,7 @@ import numpy as np
 from sumo_rl_drive.sim.config import TrafficConfig, VehicleKind
 from sumo_rl_drive.sim.flows import Flows
 from sumo_rl_drive.sim.topology import Topology
-from sumo_rl_drive.sim.vtypes import KIND_TYPES, ensure_vtype
+from sumo_rl_drive.sim.vtypes import KIND_TYPES, draw_speed_factor, ensure_vtype
 
 BACKGROUND_TYPE = "srd_background"
 PREFIX = "bg."
@@ -218,7 +218,7 @@ class BackgroundTraffic:
         self._counter += 1
         rid = f"{PREFIX}route.{vid}"
         self.api.route.add(rid, edges)
-        speed_factor = float(np.clip(self.rng.normal(1.0, self.config.speed_factor_std), 0.6, 1.4))
+        speed_factor = draw_speed_factor(self.rng, self.config.speed_factor_std)
         try:
             self.api.vehicle.add(
                 vid,

@@ -11,6 +11,16 @@ KIND_TYPES = {"truck": "srd_truck", "bus": "srd_bus", "motorcycle": "srd_motorcy
 """vType id of each background kind but the car (defined in :func:`vtypes_file`)."""
 
 
+SPEED_FACTOR_RANGE = (0.6, 1.4)  # a background vehicle's speed factor is clipped to [-]
+
+
+def draw_speed_factor(rng: Any, std: float) -> float:
+    """A background vehicle's speed factor (desired speed / speed limit): N(1, ``std``) from
+    ``rng`` (a numpy Generator), clipped to :data:`SPEED_FACTOR_RANGE`."""
+    lo, hi = SPEED_FACTOR_RANGE
+    return float(min(max(rng.normal(1.0, std), lo), hi))
+
+
 def vtypes_file() -> Path:
     """The additional file defining :data:`KIND_TYPES` (SUMO's class defaults)."""
     return Path(str(resources.files("sumo_rl_drive.sim") / "vtypes.add.xml"))
