@@ -12,6 +12,7 @@ import statistics
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import cv2
 import numpy as np
@@ -40,6 +41,8 @@ class RenderCost(Row):
     frame_size: tuple[int, int]  # (height, width) [px]
     layer_build_ms: float  # rasterising both static layers from scratch [ms]
     layer_mb: float  # memory of both static layers [MB]
+    observation_lights_us: float = 0.0  # 12 m before a stop line, the lights drawn [µs]
+    observation_lights_off_us: float = 0.0  # the same poses, no lights drawn [µs]
 
     @property
     def observations_per_s(self) -> float:
@@ -100,6 +103,18 @@ def _traffic_around(
     )
 
 
+def _before_stop_lines(road_map: Any, count: int) -> list[tuple[float, float, float, float]]:
+    """Ego poses 12 m before the stop lines of up to ``count`` lit lanes, facing them."""
+    lanes = sorted({s.lane for s in road_map.signals})[:count]
+    out = []
+    for lane in lanes:
+        end = road_map.lanes[lane].length
+        x, y, z = road_map.point_at(lane, max(end - 12.0, 0.0))
+        x2, y2, _ = road_map.point_at(lane, max(end - 11.0, 0.5))
+        out.append((x, y, float(np.arctan2(y2 - y, x2 - x)), z))
+    return out
+
+
 def measure_render_cost(
     network: str = "highway_eight",
     vehicles: int = 10,
@@ -156,6 +171,19 @@ def measure_render_cost(
         mixed = Vehicles.of(mixed.x, mixed.y, mixed.yaw, mixed.length, mixed.width, zs, mixed.kind)
         over_us = _median_us(lambda i: renderer.observation(p0, mixed), repeats)
 
+    lights_us = lights_off_us = 0.0
+    if renderer.stop_lines is not None:  # a map with traffic lights: before its stop lines
+        lit = _before_stop_lines(road_map, 20)
+        traffic_lit = [_traffic_around(p, vehicles, rng, p[3]) for p in lit]
+        states = {t: "r" * 64 for t in set(renderer.stop_lines.tls)}
+        n = len(lit)
+        lights_us = _median_us(
+            lambda i: renderer.observation(lit[i % n], traffic_lit[i % n], signals=states),
+            repeats,
+        )
+        lights_off_us = _median_us(
+            lambda i: renderer.observation(lit[i % n], traffic_lit[i % n]), repeats
+        )
     frame_us = _median_us(
         lambda i: renderer.frame(poses[i % k], traffic[i % k], size=frame_size), frame_repeats
     )
@@ -170,6 +198,8 @@ def measure_render_cost(
         frame_size=frame_size,
         layer_build_ms=build_ms,
         layer_mb=renderer.memory_bytes() / 1e6,
+        observation_lights_us=lights_us,
+        observation_lights_off_us=lights_off_us,
     )
 
 
@@ -178,6 +208,14 @@ COLUMNS = (
     Column("observation 84x84 [µs]", "observation_us", ".0f"),
     Column("RGB frame 480x480 [ms]", lambda c: c.frame_us / 1000, ".2f"),
     Column("warpAffine alone [µs]", "warp_only_us", ".0f"),
+    Column(
+        "at a light, drawn / not [µs]",
+        lambda c: (
+            f"{c.observation_lights_us:.0f} / {c.observation_lights_off_us:.0f}"
+            if c.observation_lights_us
+            else "-"
+        ),
+    ),
 )
 """The columns of the table (:class:`RenderCost`)."""
 
@@ -185,5 +223,5 @@ COLUMNS = (
 if __name__ == "__main__":
     import json
 
-    for name in ("highway_eight", "long_straights", "rural_junctions"):
+    for name in ("highway_eight", "long_straights", "rural_junctions", "rural_junctions_lights"):
         print(json.dumps(measure_render_cost(name).as_dict()))

@@ -91,16 +91,20 @@ class StopLines:
         near = np.flatnonzero(
             np.hypot(self.centres[:, 0] - centre[0], self.centres[:, 1] - centre[1]) <= reach
         )
-        drawn = 0
-        for i in near.tolist():
+        if not len(near):
+            return 0
+        # every near bar's corners in one product, and one fill per colour (per-bar
+        # transforms and fills cost ~10 and ~4 µs each, and a junction shows a dozen bars)
+        polys = to_fixed_point(self.corners[near].reshape(-1, 2), matrix).reshape(-1, 4, 2)
+        groups: dict[str, list[NDArray[np.int32]]] = {}
+        for j, i in enumerate(near.tolist()):
             state = states.get(self.tls[i])
             k = self.index[i]
             if state is None or k >= len(state):
                 continue
             colour = signal_colour(state[k])
-            if colour == "off":
-                continue
-            poly = to_fixed_point(self.corners[i], matrix)
-            cv2.fillConvexPoly(img, poly, colours[colour], line_type, SHIFT)
-            drawn += 1
-        return drawn
+            if colour != "off":
+                groups.setdefault(colour, []).append(polys[j])
+        for colour, group in groups.items():  # the bars never overlap
+            cv2.fillPoly(img, group, colours[colour], line_type, SHIFT)
+        return sum(len(g) for g in groups.values())

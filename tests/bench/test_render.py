@@ -20,3 +20,10 @@ def test_measure_render_cost_reports_every_figure() -> None:
     console = Console(record=True, width=200)
     console.print(table("render", COLUMNS, [cost]))
     assert "long_straights" in console.export_text()
+
+
+def test_a_map_with_lights_reports_the_stop_lines_cost() -> None:
+    cost = measure_render_cost("rural_junctions_lights", vehicles=4, repeats=3, frame_repeats=1)
+    assert cost.observation_lights_us > 0.0 and cost.observation_lights_off_us > 0.0
+    plain = measure_render_cost("rural_junctions", vehicles=4, repeats=3, frame_repeats=1)
+    assert plain.observation_lights_us == 0.0
