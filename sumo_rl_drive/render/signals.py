@@ -65,6 +65,11 @@ class StopLines:
             index.append(link.index)
         self.tls = tls
         self.index = index
+        names = sorted(set(tls))
+        self._lights = names  # the lights' ids, numbered
+        number = {t: n for n, t in enumerate(names)}
+        self._light_of = np.array([number[t] for t in tls], dtype=np.int64)
+        self._link_of = np.array(index, dtype=np.int64)
         self.corners: FloatArray = (
             np.array(corners, dtype=np.float64) if corners else np.zeros((0, 4, 2))
         )
@@ -93,18 +98,32 @@ class StopLines:
         )
         if not len(near):
             return 0
-        # every near bar's corners in one product, and one fill per colour (per-bar
-        # transforms and fills cost ~10 and ~4 µs each, and a junction shows a dozen bars)
+        # every near bar's corners in one product, each light's bars coloured at once, one
+        # fill per colour (per-bar transforms, lookups and fills cost ~10, ~2 and ~1.5 µs,
+        # and a junction shows a dozen bars)
         polys = to_fixed_point(self.corners[near].reshape(-1, 2), matrix).reshape(-1, 4, 2)
-        groups: dict[str, list[NDArray[np.int32]]] = {}
-        for j, i in enumerate(near.tolist()):
-            state = states.get(self.tls[i])
-            k = self.index[i]
-            if state is None or k >= len(state):
+        lights = self._light_of[near]
+        codes = np.zeros(len(near), dtype=np.uint8)
+        for n in set(lights.tolist()):
+            state = states.get(self._lights[n])
+            if not state:
                 continue
-            colour = signal_colour(state[k])
-            if colour != "off":
-                groups.setdefault(colour, []).append(polys[j])
-        for colour, group in groups.items():  # the bars never overlap
-            cv2.fillPoly(img, group, colours[colour], line_type, SHIFT)
-        return sum(len(g) for g in groups.values())
+            mine = np.flatnonzero(lights == n)
+            links = self._link_of[near[mine]]
+            ok = links < len(state)
+            chars = np.frombuffer(state.encode("ascii"), dtype=np.uint8)
+            codes[mine[ok]] = _CODE[chars[links[ok]]]
+        drawn = 0
+        for code, colour in enumerate(_COLOURS, start=1):
+            which = np.flatnonzero(codes == code)
+            if len(which):  # the bars never overlap
+                cv2.fillPoly(img, list(polys[which]), colours[colour], line_type, SHIFT)
+                drawn += len(which)
+        return drawn
+
+
+_COLOURS = ("red", "yellow", "green")
+_CODE = np.zeros(256, dtype=np.uint8)  # a state character -> 0 off, 1 red, 2 yellow, 3 green
+for _c in range(256):
+    _name = signal_colour(chr(_c))
+    _CODE[_c] = _COLOURS.index(_name) + 1 if _name in _COLOURS else 0
