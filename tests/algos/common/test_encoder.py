@@ -87,7 +87,9 @@ def test_buffer_stores_the_features_of_each_image() -> None:
             obs = nxt
         stored = buffer.observations["image"][:10, 0]
         assert stored.dtype == np.float32 and stored.shape == (10, 16)
-        np.testing.assert_allclose(stored, encoder.encode(np.stack(images)), rtol=1e-5, atol=1e-6)
+        # the buffer encoded one image at a time, this all ten at once: torch's float32
+        # kernels for a batch of 1 and of 10 round differently (seen: 1.1e-6 apart on CI)
+        np.testing.assert_allclose(stored, encoder.encode(np.stack(images)), rtol=1e-5, atol=1e-5)
         # the next obs of one transition is the obs of the next: encoded once, the same features
         np.testing.assert_array_equal(buffer.next_observations["image"][:9, 0], stored[1:10])
         sample = buffer.sample(4)
