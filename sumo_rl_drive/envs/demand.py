@@ -11,34 +11,13 @@ import itertools
 from collections import deque
 from pathlib import Path
 
+from sumo_rl_drive.envs.spawn import road_graph
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim.config import TrafficConfig
 from sumo_rl_drive.sim.errors import RouteNotFoundError, UnknownIdError
 
 LANE_CAPACITY = 1800.0
 """vehicles per hour one lane carries at most (the usual saturation flow) [veh/h]"""
-
-
-def edge_graph(road: SumoRoadMap) -> dict[str, set[str]]:
-    """Each road (SUMO edge) of the map -> the roads a car reaches from it through one
-    junction (internal lanes followed)."""
-    graph: dict[str, set[str]] = {}
-    for lane in road.lanes.values():
-        if lane.internal:
-            continue
-        out = graph.setdefault(lane.road, set())
-        stack, seen = list(lane.successors), set()
-        while stack:
-            nxt = stack.pop()
-            if nxt in seen or nxt not in road.lanes:
-                continue
-            seen.add(nxt)
-            info = road.lanes[nxt]
-            if info.internal:
-                stack.extend(info.successors)
-            elif info.road != lane.road:
-                out.add(info.road)
-    return graph
 
 
 def _reaches(graph: dict[str, set[str]], a: str, b: str) -> bool:
@@ -62,7 +41,7 @@ def check_flows(road: SumoRoadMap, traffic: TrafficConfig, where: str) -> None:
         UnknownIdError: an edge the map lacks (close names suggested), naming the flow.
         RouteNotFoundError: no way from one of a flow's edges to the next.
     """
-    graph = edge_graph(road)
+    graph = road_graph(road, turnarounds=True)  # the routes SUMO may give the flows
     for i, flow in enumerate(traffic.flows):
         place = f"traffic.flows.{i} on {where}"
         for edge in flow.edges:

@@ -113,14 +113,15 @@ def _normal_lanes(road: RoadMap) -> list[str]:
     return sorted(k for k, v in road.lanes.items() if not v.internal)
 
 
-def road_graph(road: RoadMap) -> dict[str, set[str]]:
-    """Per road, the roads a car can drive onto from it through a junction (no U-turns)."""
+def road_graph(road: RoadMap, turnarounds: bool = False) -> dict[str, set[str]]:
+    """Per road, the roads a car can drive onto from it through a junction (U-turns only with
+    ``turnarounds``: SUMO's router takes them where the network has them)."""
     graph: dict[str, set[str]] = {}
     for lane in road.lanes.values():
         if lane.internal:
             continue
         out = graph.setdefault(lane.road, set())
-        todo = [k for k in lane.successors if k not in lane.turnarounds]
+        todo = [k for k in lane.successors if turnarounds or k not in lane.turnarounds]
         seen: set[str] = set()
         while todo:  # through the junction's internal lanes to the next road
             k = todo.pop()

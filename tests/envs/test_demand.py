@@ -8,9 +8,10 @@ from pathlib import Path
 import gymnasium as gym
 import pytest
 
-from sumo_rl_drive.envs.demand import check_flows, edge_graph, flow_warnings
+from sumo_rl_drive.envs.demand import check_flows, flow_warnings
 from sumo_rl_drive.envs.scenario import ScenarioError, load_scenario, scenario_path
 from sumo_rl_drive.envs.scenario_tools import check_scenario
+from sumo_rl_drive.envs.spawn import road_graph
 from sumo_rl_drive.road.sumo_map import SumoRoadMap
 from sumo_rl_drive.sim import SessionConfig, SumoSession
 from sumo_rl_drive.sim.config import FlowConfig, TrafficConfig
@@ -91,7 +92,7 @@ def test_flow_edges_connect_where_sumo_finds_a_route(tmp_path: Path) -> None:
     osm = long_road_osm(tmp_path / "road.osm")
     net = netconvert_osm(osm, tmp_path / "road.net.xml", "--no-turnarounds", "true")
     road = SumoRoadMap.from_network(net)
-    edges = sorted(edge_graph(road))
+    edges = sorted(road_graph(road))
     session = SumoSession(SessionConfig(network=net, isolation="inprocess")).start()
     refused = 0
     try:
