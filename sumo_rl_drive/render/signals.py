@@ -32,7 +32,7 @@ class StopLines:
 
     Attributes:
         tls: per bar, its light's id.
-        index: per bar, its link's index in the light's state string.
+        index: per bar, its link's index in the light's state string (an int array).
         corners: (N, 4, 2) bar corners [m].
         centres: (N, 2) bar centres [m].
     """
@@ -64,12 +64,11 @@ class StopLines:
             tls.append(link.tls)
             index.append(link.index)
         self.tls = tls
-        self.index = index
+        self.index = np.array(index, dtype=np.int64)
         names = sorted(set(tls))
         self._lights = names  # the lights' ids, numbered
         number = {t: n for n, t in enumerate(names)}
         self._light_of = np.array([number[t] for t in tls], dtype=np.int64)
-        self._link_of = np.array(index, dtype=np.int64)
         self.corners: FloatArray = (
             np.array(corners, dtype=np.float64) if corners else np.zeros((0, 4, 2))
         )
@@ -109,7 +108,7 @@ class StopLines:
             if not state:
                 continue
             mine = np.flatnonzero(lights == n)
-            links = self._link_of[near[mine]]
+            links = self.index[near[mine]]
             ok = links < len(state)
             chars = np.frombuffer(state.encode("ascii"), dtype=np.uint8)
             codes[mine[ok]] = _CODE[chars[links[ok]]]
