@@ -54,6 +54,7 @@ COPY sumo_rl_drive sumo_rl_drive
 COPY scenarios scenarios
 COPY networks networks
 COPY train train
+COPY models models
 RUN --mount=type=secret,id=pip_cert \
     --mount=type=bind,source=docker/wheels,target=/wheels \
     if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \

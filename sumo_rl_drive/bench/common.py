@@ -35,7 +35,7 @@ from rich.text import Text
 
 from sumo_rl_drive.common.waiting import usable_cores
 from sumo_rl_drive.errors import ConfigError
-from sumo_rl_drive.experiments.provenance import installed_version
+from sumo_rl_drive.experiments.provenance import cpu_model, installed_version
 
 __all__ = [
     "PACKAGES",
@@ -147,21 +147,11 @@ PACKAGES = (
 """The packages whose versions a benchmark file records (None: not installed)."""
 
 
-def _cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
 def machine_info() -> dict[str, Any]:
     """The machine now: CPU model, cores (all, and those this process may use), load average
     (1, 5 and 15 minutes), Python, the platform and :data:`PACKAGES`' versions."""
     return {
-        "cpu": _cpu_model(),
+        "cpu": cpu_model(),
         "cores": os.cpu_count(),
         "usable_cores": usable_cores(),
         "load_average": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,

@@ -1,16 +1,29 @@
 """The ``sumo-rl-drive`` command: one module per command group (``networks``, ``bench``,
-``train``, ``study``, ``report``, ``zoo``, ``record``, ``demo``), each adding its parser."""
+``train``, ``study``, ``report``, ``evaluate``, ``models``, ``zoo``, ``record``, ``demo``), each
+adding its parser."""
 
 from __future__ import annotations
 
 import argparse
 from collections.abc import Callable, Sequence
 
-from sumo_rl_drive.cli import bench, demo, networks, record, report, scenario, study, train, zoo
+from sumo_rl_drive.cli import (
+    bench,
+    demo,
+    evaluate,
+    models,
+    networks,
+    record,
+    report,
+    scenario,
+    study,
+    train,
+    zoo,
+)
 from sumo_rl_drive.cli.common import console
 from sumo_rl_drive.errors import SumoRlDriveError, one_line
 
-GROUPS = (networks, scenario, bench, train, study, report, zoo, record, demo)
+GROUPS = (networks, scenario, bench, train, study, report, evaluate, models, zoo, record, demo)
 """The command groups, in the order ``--help`` lists them."""
 
 

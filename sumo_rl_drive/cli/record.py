@@ -16,7 +16,10 @@ def _cmd_record(args: argparse.Namespace) -> int:
 
     if args.step is not None and not args.run:
         raise ConfigError("record: --step needs --run (a checkpoint of a run)")
-    if args.run:
+    if args.pretrained:
+        driver = record.pretrained_driver(args.pretrained)
+        default_out = Path("videos") / f"{driver.task}_pretrained_seed{args.seed}.mp4"
+    elif args.run:
         driver = record.run_driver(args.run, args.step)
         name = "model" if args.step is None else f"model_{args.step}"
         default_out = Path(args.run) / "videos" / f"{name}_seed{args.seed}.mp4"
@@ -51,6 +54,10 @@ def add_parser(sub: Any) -> None:
     who.add_argument(
         "--task", help="record the task's baseline controller (default: LaneKeepingPixels-v0)"
     )
+    who.add_argument(
+        "--pretrained", metavar="TASK",
+        help="record the policy shipped for TASK (`sumo-rl-drive models list`)",
+    )  # fmt: skip
     rec.add_argument(
         "--step", type=int, metavar="N",
         help="with --run: the checkpoint at N env steps (default: the final model, or the "
@@ -59,7 +66,8 @@ def add_parser(sub: Any) -> None:
     rec.add_argument(
         "--out", metavar="PATH.mp4|FOLDER",
         help="a .mp4 path for a video, else a folder for PNGs (default: "
-        "RUN_DIR/videos/model[_N]_seed<S>.mp4 with --run, docs/render with --task)",
+        "RUN_DIR/videos/model[_N]_seed<S>.mp4 with --run, videos/TASK_pretrained_seed<S>.mp4 "
+        "with --pretrained, docs/render with --task)",
     )  # fmt: skip
     rec.add_argument("--seed", type=int, default=0, help="env seed of the episode")
     rec.add_argument(

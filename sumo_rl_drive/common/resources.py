@@ -1,10 +1,12 @@
 """The data the package carries, found through :mod:`importlib.resources` wherever it is installed.
 
-``sumo_rl_drive/data/`` holds three folders: ``scenarios`` (one scenario file per task),
-``networks`` (the bundled road networks, built ``.net.xml`` and their plain-XML sources) and
-``train`` (the hyperparameter files and ``studies/``). In a checkout they are symlinks to the
-top-level ``scenarios/``, ``networks/`` and ``train/`` where the files are written; a wheel (and so
-every non-editable install and the Docker image) holds copies of them. See docs/packaging.md.
+``sumo_rl_drive/data/`` holds four folders: ``scenarios`` (one scenario file per task),
+``networks`` (the bundled road networks, built ``.net.xml`` and their plain-XML sources),
+``train`` (the hyperparameter files and ``studies/``) and ``models`` (the shipped trained
+policies, one folder per task). In a checkout they are symlinks to the top-level
+``scenarios/``, ``networks/``, ``train/`` and ``models/`` where the files are written; a wheel
+(and so every non-editable install and the Docker image) holds copies of them. See
+docs/packaging.md.
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from typing import Literal
 
 from sumo_rl_drive.errors import SumoRlDriveError
 
-DataFolder = Literal["scenarios", "networks", "train"]
-DATA_FOLDERS: tuple[DataFolder, ...] = ("scenarios", "networks", "train")
+DataFolder = Literal["scenarios", "networks", "train", "models"]
+DATA_FOLDERS: tuple[DataFolder, ...] = ("scenarios", "networks", "train", "models")
 """The folders under ``sumo_rl_drive/data/`` (each mirrors the top-level folder of that name)."""
 
 

@@ -52,6 +52,19 @@ class RunPolicy:
         """``act(obs) -> action`` for one env of the task with :attr:`action_type`."""
         return policy_act(self.model, self.normalizer)
 
+    def predict(
+        self,
+        observation: Any,
+        state: Any = None,
+        episode_start: Any = None,
+        deterministic: bool = True,
+    ) -> tuple[Any, Any]:
+        """SB3's ``model.predict`` on raw observations of the task: they are scaled by
+        :attr:`normalizer` first where the run normalised them (SB3's own ``predict`` expects
+        scaled ones). Deterministic unless told otherwise, as in the evaluations."""
+        obs = observation if self.normalizer is None else self.normalizer.normalize_obs(observation)
+        return self.model.predict(obs, state, episode_start, deterministic)
+
 
 def run_settings(folder: str | os.PathLike[str]) -> dict[str, Any]:
     """The ``config.yaml`` of a run folder, checked to be one."""

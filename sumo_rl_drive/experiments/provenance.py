@@ -51,6 +51,28 @@ def git_commit(path: Path | None = None) -> dict[str, Any] | None:
     return {"commit": commit, "dirty": bool(status.strip())}
 
 
+def cpu_model() -> str:
+    """The CPU's model name, with its family and model numbers where ``/proc/cpuinfo`` has
+    them ("AMD EPYC (family 25, model 17)"; elsewhere what :mod:`platform` says): torch's
+    kernels differ between CPU types, so a learning result names the CPU it came from."""
+    fields: dict[str, str] = {}
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            key, _, value = line.partition(":")
+            key = key.strip()
+            if key in ("model name", "cpu family", "model") and key not in fields:
+                fields[key] = value.strip()
+            if not line.strip() and fields:
+                break
+    except OSError:
+        pass
+    if "model name" not in fields:
+        return platform.processor() or platform.machine()
+    if "cpu family" in fields and "model" in fields:
+        return f"{fields['model name']} (family {fields['cpu family']}, model {fields['model']})"
+    return fields["model name"]
+
+
 def versions() -> dict[str, Any]:
     """Versions and machine of this process, for ``versions.json``."""
     import libsumo
@@ -63,8 +85,9 @@ def versions() -> dict[str, Any]:
         "python": sys.version.split()[0],
         "platform": platform.platform(),
         "machine": platform.machine(),
+        "cpu": cpu_model(),
         "processor_count": os.cpu_count(),
     }
 
 
-__all__ = ["git_commit", "installed_version", "versions"]
+__all__ = ["cpu_model", "git_commit", "installed_version", "versions"]

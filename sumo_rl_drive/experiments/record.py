@@ -101,6 +101,22 @@ def run_driver(folder: str | os.PathLike[str], step: int | None = None) -> Drive
     return Driver(name, label, policy.action_type, lambda env: act, policy.env_kwargs())
 
 
+def pretrained_driver(task: str) -> Driver:
+    """The policy shipped for ``task`` (``sumo_rl_drive.pretrained``).
+
+    Raises:
+        PretrainedError: an unknown task or none shipped for it (those shipped are listed).
+    """
+    from sumo_rl_drive.experiments.pretrained import info, model_dir
+
+    driver = run_driver(model_dir(task))
+    method = info(task)["method"]
+    return Driver(
+        driver.task, f"shipped {driver.label} ({method})", driver.action_type, driver.start,
+        driver.env_kwargs,
+    )  # fmt: skip
+
+
 def _as_driver(source: str | Driver) -> Driver:
     return source if isinstance(source, Driver) else baseline_driver(source)
 
@@ -354,6 +370,7 @@ __all__ = [
     "check_task",
     "draw_overlay",
     "overlay_lines",
+    "pretrained_driver",
     "run_driver",
     "snapshot",
     "video",
