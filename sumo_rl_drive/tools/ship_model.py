@@ -140,6 +140,14 @@ def _trained_by(paths: RunPaths) -> dict[str, Any] | None:
     return first
 
 
+def _shipped_result(paths: RunPaths) -> dict[str, Any] | None:
+    """The ``result.json`` of a shipped folder (None for a run folder's own)."""
+    if not paths.result.is_file():
+        return None
+    data: dict[str, Any] = json.loads(paths.result.read_text())
+    return data if "evaluation" in data and "method" in data else None
+
+
 def _training(paths: RunPaths, env_steps: int) -> dict[str, Any]:
     """Training wall time to the shipped model [s] (from the run's evaluations)."""
     out: dict[str, Any] = {"env_steps": env_steps}
@@ -291,7 +299,7 @@ def ship(
         },
         "check": {
             "steps": CHECK_STEPS,
-            "episodes": check_figures(policy, seeds[:CHECK_EPISODES], CHECK_STEPS),
+            "episodes": check_figures(policy, eval_seeds(CHECK_EPISODES), CHECK_STEPS),
         },
         "baseline": {**base, "per_episode": _episodes_json(baseline)},
         "teacher": None if teacher is None else teacher.summary(),
@@ -303,6 +311,11 @@ def ship(
         "env_kwargs": policy.env_kwargs(),
     }
     result["evaluated_by"]["eval_s"] = round(time.perf_counter() - t0, 1)
+    shipped_before = _shipped_result(paths)
+    if shipped_before is not None:  # a shipped folder shipped again: its history is kept
+        for key in ("training", "trained_by", "retrain"):
+            result[key] = shipped_before[key]
+        result["records"] = records or shipped_before.get("records")
     dest_root = Path(root) if root is not None else models_dir()
     dest = dest_root / task
     with tempfile.TemporaryDirectory(dir=dest_root if dest_root.is_dir() else None) as tmp:
