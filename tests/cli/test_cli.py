@@ -69,6 +69,11 @@ def test_unknown_map_is_a_clear_error(capsys: object) -> None:
         (["train", "--seed", "-1", "--out", "OUT"], "train: seed: Input should be greater"),
         (["study", "OUT/none.yaml"], "study file not found"),
         (["record", "--task", "NoSuch-v0", "--out", "OUT/x.mp4"], "unknown task 'NoSuch-v0'"),
+        (["record", "--pretrained", "NoSuch-v0"], "unknown task 'NoSuch-v0'; known tasks:"),
+        (["evaluate", "--pretrained", "NoSuch-v0"], "unknown task 'NoSuch-v0'; known tasks:"),
+        (["evaluate", "--run", "OUT/none"], "run folder not found"),
+        (["evaluate", "--pretrained", "LaneKeeping-v0", "--step", "5"], "--step needs --run"),
+        (["models", "ship", "OUT"], "not a run folder (no config.yaml)"),
     ],
 )
 def test_every_error_path_is_one_line(
