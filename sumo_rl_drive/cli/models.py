@@ -16,7 +16,9 @@ def _cmd_list(args: argparse.Namespace) -> int:
     table = Table(title=f"shipped policies ({pretrained.models_dir()})")
     for col in ("task", "algo", "method", "profile", "reward/step", "terminations",
                 "successes", "baseline", "episodes", "threshold"):  # fmt: skip
-        table.add_column(col, justify="left" if col in ("task", "threshold") else "right")
+        table.add_column(
+            col, justify="left" if col in ("task", "threshold") else "right", no_wrap=col == "task"
+        )
     for task in pretrained.available():
         r = pretrained.info(task)
         ev, base = r["evaluation"], r["baseline"]
@@ -40,8 +42,11 @@ def _tasks() -> list[str]:
 
 
 def _cmd_ship(args: argparse.Namespace) -> int:
+    import torch
+
     from sumo_rl_drive.tools.ship_model import ship
 
+    torch.set_num_threads(args.threads)
     out = ship(args.run, args.episodes, args.step, args.root, args.records)
     ev = out.evaluation
     console.print(
@@ -71,4 +76,8 @@ def add_parser(sub: Any) -> None:
     sh.add_argument("--step", type=int, help="ship this checkpoint instead of the final model")
     sh.add_argument("--root", help="where the task folders go (default: the package's models/)")
     sh.add_argument("--records", help="where the run's records are kept in the docs (the card)")
+    sh.add_argument(
+        "--threads", type=int, default=1,
+        help="torch threads of the evaluation (default 1; recorded, the tests use as many)",
+    )  # fmt: skip
     sh.set_defaults(func=_cmd_ship)

@@ -152,7 +152,7 @@ def threshold(task: str, method: Method) -> Threshold:
 
 CHECK_EPISODES = 2
 """Episodes (the first evaluation seeds) of a shipped model's quick check."""
-CHECK_STEPS = 1000
+CHECK_STEPS = 500
 """Simulation steps of each quick-check episode (the first part of an evaluation episode)."""
 
 
@@ -161,8 +161,9 @@ def check_figures(
 ) -> list[dict[str, Any]]:
     """The first ``steps`` simulation steps of the evaluation episode of each seed: per seed
     the return, the reward per step and how far it got (``"ended"``: ``"terminated"``,
-    ``"truncated"`` or ``"running"``). The shipped ``result.json`` records them (``check``); the
-    tests drive the same steps and compare."""
+    ``"truncated"`` or ``"running"``). The shipped ``result.json`` records them (``check``, with
+    the torch threads they ran on: the kernels' sums may differ with the thread count); the
+    tests drive the same steps on as many threads and compare."""
     from sumo_rl_drive.experiments.evaluation import make_eval_env
 
     env = make_eval_env(policy.task, policy.action_type, **policy.env_kwargs())

@@ -94,8 +94,9 @@ def _method(settings: dict[str, Any]) -> Method:
     return "student" if "distill" in settings else "rl"
 
 
-def retrain_command(settings: dict[str, Any]) -> str:
-    """The ``sumo-rl-drive train`` command line that makes this run again."""
+def retrain_command(settings: dict[str, Any], env_steps: int | None = None) -> str:
+    """The ``sumo-rl-drive train`` command line that makes this run again, to ``env_steps``
+    (default: the run's budget; a run stopped and shipped earlier trained fewer)."""
     run = settings["run"]
     words = ["sumo-rl-drive", "train", "--task", run["task"], "--algo", run["algo"]]
     words += ["--seed", str(run["seed"])]
@@ -121,7 +122,7 @@ def retrain_command(settings: dict[str, Any]) -> str:
         if spec.get("finetune_steps"):
             words += ["--finetune-steps", str(spec["finetune_steps"])]
     else:
-        words += ["--steps", str(run["steps"])]
+        words += ["--steps", str(env_steps if env_steps is not None else run["steps"])]
     return " ".join(words)
 
 
@@ -268,6 +269,7 @@ def ship(
         own = int(settings["run"].get("eval_episodes", 5))
         episodes = NAVIGATION_EPISODES if "Navigation" in task else max(own, 5)
     seeds = eval_seeds(episodes)
+    threads = torch.get_num_threads()
     t0 = time.perf_counter()
     env = make_eval_env(task, policy.action_type, **policy.env_kwargs())
     try:
@@ -296,17 +298,19 @@ def ship(
             **figures,
             "seeds": list(seeds),
             "per_episode": _episodes_json(evaluation),
+            "torch_threads": threads,
         },
         "check": {
             "steps": CHECK_STEPS,
             "episodes": check_figures(policy, eval_seeds(CHECK_EPISODES), CHECK_STEPS),
+            "torch_threads": threads,
         },
         "baseline": {**base, "per_episode": _episodes_json(baseline)},
         "teacher": None if teacher is None else teacher.summary(),
         "threshold": {"method": method, "text": rule.describe(), "met": True},
         "trained_by": _trained_by(paths),
         "evaluated_by": {**versions(), "cpu": cpu_model(), "eval_s": 0.0},
-        "retrain": retrain_command(settings),
+        "retrain": retrain_command(settings, None if method == "student" else policy.env_steps),
         "records": records,
         "env_kwargs": policy.env_kwargs(),
     }
@@ -351,7 +355,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--step", type=int, help="ship this checkpoint instead of the final model")
     p.add_argument("--root", help="where the task folders go (default: the package's models/)")
     p.add_argument("--records", help="where the run's records are in the docs (for the card)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
     a = p.parse_args(argv)
+    torch.set_num_threads(a.threads)
     out = ship(a.run, a.episodes, a.step, a.root, a.records)
     ev = out.evaluation
     print(

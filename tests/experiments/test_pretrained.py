@@ -6,12 +6,16 @@ threshold); ``evaluate`` and ``record`` with ``--pretrained``."""
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 import pytest
+import torch
+import yaml
 
 from sumo_rl_drive import pretrained
 from sumo_rl_drive.cli import main
@@ -32,14 +36,27 @@ SHIPPED = pretrained.available()
 REWARD_TOLERANCE = 0.02
 """How far a shipped model's reward per step may move on another CPU. On the CPU that shipped
 it the figures repeat exactly (the episodes are deterministic). Torch's kernels on another CPU
-type round differently, by about 1e-7 of an action; in closed loop that changes the trajectory.
-Perturbing every action by Gaussian noise of 1e-6 and 1e-4 (a hundred times more than rounding)
-moved the reward per step of the shipped LaneKeeping-v0 model's two check episodes by at most
-the figures in docs/models.md, well inside this tolerance, and no episode's ending changed."""
+type round differently, in float32 by about 1e-7 of a value; in closed loop that changes the
+trajectory.
+Perturbing every action by Gaussian noise of 1e-6 and 1e-4 moved the reward per step of the
+first two evaluation episodes by at most 9e-4 (LaneKeeping-v0) and 6e-4 (LaneKeepingPixels-v0),
+and no ending changed (docs/models.md): the tolerance is 20-30 times that."""
 
 
 def _close(measured: float, recorded: float, on_this_cpu: bool) -> bool:
     return measured == pytest.approx(recorded, abs=1e-9 if on_this_cpu else REWARD_TOLERANCE)
+
+
+@contextmanager
+def torch_threads(n: int) -> Iterator[None]:
+    """Torch on ``n`` threads (as the recorded figures were made: the kernels' sums may differ
+    with the thread count), restored afterwards."""
+    before = torch.get_num_threads()
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
 
 
 def _same_cpu(result: dict[str, Any]) -> bool:
@@ -64,7 +81,8 @@ def test_something_is_shipped_and_every_folder_is_complete() -> None:
         total += sum(f.stat().st_size for f in folder.iterdir())
         info = pretrained.info(task)
         assert info["task"] == task and info["threshold"]["met"] is True
-        norm = load_run_policy(folder).normalizer is not None
+        config = yaml.safe_load((folder / "config.yaml").read_text())
+        norm = bool(config["hyperparameters"].get("normalize_observations"))
         assert norm == (folder / "vecnormalize.pkl").is_file()
     assert total <= 40 * 2**20  # all eleven together, as the wheel carries them
 
@@ -89,7 +107,8 @@ def test_shipped_model_repeats_its_check_episodes(task: str) -> None:
     policy = pretrained.load(task)
     seeds = tuple(e["seed"] for e in info["check"]["episodes"])
     assert seeds == tuple(eval_seeds(CHECK_EPISODES)) and info["check"]["steps"] == CHECK_STEPS
-    got = check_figures(policy, seeds, CHECK_STEPS)
+    with torch_threads(info["check"]["torch_threads"]):
+        got = check_figures(policy, seeds, CHECK_STEPS)
     same = _same_cpu(info)
     for now, then in zip(got, info["check"]["episodes"], strict=True):
         assert now["seed"] == then["seed"]
@@ -107,7 +126,8 @@ def test_shipped_model_full_episodes_on_two_seeds(task: str) -> None:
     seeds = tuple(info["evaluation"]["seeds"][:2])
     env = make_eval_env(policy.task, policy.action_type, **policy.env_kwargs())
     try:
-        result = run_episodes(env, policy.act_fn(), seeds)
+        with torch_threads(info["evaluation"]["torch_threads"]):
+            result = run_episodes(env, policy.act_fn(), seeds)
     finally:
         env.close()
     same = _same_cpu(info)
@@ -178,7 +198,8 @@ def shipped_again(tmp_path_factory: pytest.TempPathFactory) -> Path:
     if "LaneKeeping-v0" not in SHIPPED:
         pytest.skip("LaneKeeping-v0 has no shipped model")
     root = tmp_path_factory.mktemp("models")
-    out = ship(pretrained.model_dir("LaneKeeping-v0"), episodes=1, root=root)
+    with torch_threads(1):
+        out = ship(pretrained.model_dir("LaneKeeping-v0"), episodes=1, root=root)
     assert out.folder == root / "LaneKeeping-v0"
     return out.folder
 
@@ -191,9 +212,11 @@ def test_shipping_writes_a_folder_that_loads_and_acts_as_the_source(shipped_agai
     assert result["training"] == before["training"] and result["retrain"] == before["retrain"]
     assert result["evaluation"]["seeds"] == [1000]
     first = before["evaluation"]["per_episode"][0]
-    assert result["evaluation"]["per_episode"][0]["episode_return"] == pytest.approx(
-        first["episode_return"], abs=1e-9 if _same_cpu(before) else 3000 * REWARD_TOLERANCE
-    )
+    assert result["evaluation"]["torch_threads"] == result["check"]["torch_threads"] == 1
+    assert _close(
+        result["evaluation"]["per_episode"][0]["reward_per_step"], first["reward_per_step"],
+        _same_cpu(before) and before["evaluation"]["torch_threads"] == 1,
+    )  # fmt: skip
     assert result["check"]["episodes"] == before["check"]["episodes"] or not _same_cpu(before)
     card = (shipped_again / "README.md").read_text()
     assert 'pretrained.load("LaneKeeping-v0")' in card and result["retrain"] in card
@@ -228,7 +251,9 @@ def test_evaluate_and_record_a_shipped_policy(
     task: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "eval.json"
-    assert main(["evaluate", "--pretrained", task, "--episodes", "1", "--json", str(out)]) == 0
+    info = pretrained.info(task)
+    with torch_threads(info["evaluation"]["torch_threads"]):
+        assert main(["evaluate", "--pretrained", task, "--episodes", "1", "--json", str(out)]) == 0
     printed = capsys.readouterr().out
     assert "baseline controller" in printed and "recorded when shipped" in printed
     data = json.loads(out.read_text())
