@@ -115,23 +115,32 @@ _LANE_STUDENT = Threshold(reward_per_step=0.85, max_termination_rate=0.0)
 _ADAPTIVE_RL = Threshold(baseline_share=0.90, max_termination_rate=0.10)
 _ADAPTIVE_STUDENT = Threshold(teacher_share=0.95, teacher_termination_margin=0.05)
 
-THRESHOLDS: dict[str, dict[Method, Threshold]] = {
+_NAV = Threshold(success_rate=0.90)
+_NAVA = Threshold(success_rate=0.80)
+_BY_ENV_CLASS: dict[str, dict[Method, Threshold]] = {
     # the rows of the pixel-learning issue; a vector task takes its pixel sibling's row, and
     # the two cruise tasks the row of the adaptive tasks (none was set for them)
-    "CruiseControl-v0": {"rl": _ADAPTIVE_RL},
-    "AdaptiveCruiseControl-v0": {"rl": _ADAPTIVE_RL},
-    "LaneKeeping-v0": {"rl": _LANE_RL, "student": _LANE_STUDENT},
-    "LaneKeepingPixels-v0": {"rl": _LANE_RL, "student": _LANE_STUDENT},
-    "CombinedControl-v0": {"rl": _LANE_RL, "student": _LANE_STUDENT},
-    "CombinedControlPixels-v0": {"rl": _LANE_RL, "student": _LANE_STUDENT},
-    "AdaptiveCombinedControl-v0": {"rl": _ADAPTIVE_RL, "student": _ADAPTIVE_STUDENT},
-    "AdaptiveCombinedControlPixels-v0": {"rl": _ADAPTIVE_RL, "student": _ADAPTIVE_STUDENT},
-    "ObstacleAvoidance-v0": {"rl": _ADAPTIVE_RL, "student": _ADAPTIVE_STUDENT},
-    "Navigation-v0": {"rl": Threshold(success_rate=0.90), "student": Threshold(success_rate=0.90)},
-    "AdaptiveNavigation-v0": {
-        "rl": Threshold(success_rate=0.80), "student": Threshold(success_rate=0.80),
-    },
-}  # fmt: skip
+    "CruiseControlEnv": {"rl": _ADAPTIVE_RL},
+    "AdaptiveCruiseControlEnv": {"rl": _ADAPTIVE_RL},
+    "LaneKeepingEnv": {"rl": _LANE_RL, "student": _LANE_STUDENT},
+    "LaneKeepingPixelsEnv": {"rl": _LANE_RL, "student": _LANE_STUDENT},
+    "CombinedControlEnv": {"rl": _LANE_RL, "student": _LANE_STUDENT},
+    "CombinedControlPixelsEnv": {"rl": _LANE_RL, "student": _LANE_STUDENT},
+    "AdaptiveCombinedControlEnv": {"rl": _ADAPTIVE_RL, "student": _ADAPTIVE_STUDENT},
+    "AdaptiveCombinedControlPixelsEnv": {"rl": _ADAPTIVE_RL, "student": _ADAPTIVE_STUDENT},
+    "ObstacleAvoidanceEnv": {"rl": _ADAPTIVE_RL, "student": _ADAPTIVE_STUDENT},
+    "NavigationEnv": {"rl": _NAV, "student": _NAV},
+    "AdaptiveNavigationEnv": {"rl": _NAVA, "student": _NAVA},
+}
+
+
+def _thresholds() -> dict[str, dict[Method, Threshold]]:
+    from sumo_rl_drive.envs import ENVS
+
+    return {task: _BY_ENV_CLASS[path.rpartition(":")[2]] for task, path in ENVS.items()}
+
+
+THRESHOLDS: dict[str, dict[Method, Threshold]] = _thresholds()
 """Per task and method, what its shipped policy must reach on its evaluation seeds."""
 
 
