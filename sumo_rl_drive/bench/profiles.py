@@ -23,8 +23,8 @@ encoder's pretraining is a one-off, cached cost (its time is in each run's ``enc
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager, nullcontext
+from collections.abc import Callable, Sequence
+from contextlib import nullcontext
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -34,6 +34,7 @@ import torch as th
 
 from sumo_rl_drive.algos import PixelEncoder
 from sumo_rl_drive.algos.common.precision import train_precision
+from sumo_rl_drive.algos.common.threads import torch_threads
 from sumo_rl_drive.bench.common import Column, Row
 from sumo_rl_drive.envs import env_id
 from sumo_rl_drive.experiments.encoders import EncoderArtifact
@@ -72,16 +73,6 @@ class Cost:
     def per_sim_step(self, repeat: int = 1) -> float:
         """Milliseconds per simulation step when each action is held ``repeat`` steps."""
         return self.env_ms + (self.act_ms + self.update_ms * self.updates_per_step) / repeat
-
-
-@contextmanager
-def _threads(n: int) -> Iterator[None]:
-    before = th.get_num_threads()
-    th.set_num_threads(n)
-    try:
-        yield
-    finally:
-        th.set_num_threads(before)
 
 
 def _random_encoder(task: str, profile: str, algo: str) -> EncoderArtifact | None:
@@ -127,7 +118,7 @@ def measure(
     over = dict(overrides or {})
     batch = int(over.get("batch_size", load_hyperparameters(task, algo, profile).batch_size))
     over |= {"buffer_size": fill + 10, "learning_starts": fill + 1}
-    with _threads(threads):
+    with torch_threads(threads):
         model = make_model(
             task, algo, seed=seed, root=profile, device="cpu",
             encoder=_random_encoder(task, profile, algo), **over,

@@ -29,6 +29,7 @@ import torch as th
 from gymnasium import spaces
 
 from sumo_rl_drive.algos import ALGORITHMS, CONTINUOUS_ALGORITHMS
+from sumo_rl_drive.algos.common.threads import torch_threads
 from sumo_rl_drive.bench.common import Column, Row, interleaved, median
 from sumo_rl_drive.bench.isolation import ISOLATIONS
 from sumo_rl_drive.errors import ConfigError
@@ -120,18 +121,13 @@ def measure_train_steps_per_second(
         verbose=0,
     )
     kwargs.update(hyperparams or {})
-    previous_threads = th.get_num_threads()
-    if num_threads is not None:
-        th.set_num_threads(num_threads)
-    try:
+    with torch_threads(num_threads):
         env = make_bench_env(algo_name, env_id)
         model = ALGORITHMS[algo_name]("MlpPolicy", env, **kwargs)
         start = time.perf_counter()
         model.learn(total_timesteps=steps)
         elapsed = time.perf_counter() - start
         env.close()
-    finally:
-        th.set_num_threads(previous_threads)
     return steps / elapsed
 
 

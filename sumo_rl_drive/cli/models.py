@@ -42,12 +42,11 @@ def _tasks() -> list[str]:
 
 
 def _cmd_ship(args: argparse.Namespace) -> int:
-    import torch
-
+    from sumo_rl_drive.algos.common.threads import torch_threads
     from sumo_rl_drive.tools.ship_model import ship
 
-    torch.set_num_threads(args.threads)
-    out = ship(args.run, args.episodes, args.step, args.root, args.records)
+    with torch_threads(args.threads):
+        out = ship(args.run, args.episodes, args.step, args.root, args.records)
     ev = out.evaluation
     console.print(
         f"shipped {out.folder} ({out.model_bytes / 2**20:.2f} MiB): reward/step "

@@ -30,6 +30,7 @@ from typing import Any
 import torch
 import yaml
 
+from sumo_rl_drive.algos.common.threads import torch_threads
 from sumo_rl_drive.experiments.evaluation import (
     EvalResult,
     eval_seeds,
@@ -357,8 +358,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--records", help="where the run's records are in the docs (for the card)")
     p.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
     a = p.parse_args(argv)
-    torch.set_num_threads(a.threads)
-    out = ship(a.run, a.episodes, a.step, a.root, a.records)
+    with torch_threads(a.threads):
+        out = ship(a.run, a.episodes, a.step, a.root, a.records)
     ev = out.evaluation
     print(
         f"shipped {out.folder} ({out.model_bytes / 2**20:.2f} MiB): reward/step "

@@ -6,18 +6,16 @@ threshold); ``evaluate`` and ``record`` with ``--pretrained``."""
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 import pytest
-import torch
 import yaml
 
 from sumo_rl_drive import pretrained
+from sumo_rl_drive.algos.common.threads import torch_threads
 from sumo_rl_drive.cli import main
 from sumo_rl_drive.envs import ENVS, env_id
 from sumo_rl_drive.experiments.evaluation import eval_seeds, make_eval_env, run_episodes
@@ -45,18 +43,6 @@ and no ending changed (docs/models.md): the tolerance is 20-30 times that."""
 
 def _close(measured: float, recorded: float, on_this_cpu: bool) -> bool:
     return measured == pytest.approx(recorded, abs=1e-9 if on_this_cpu else REWARD_TOLERANCE)
-
-
-@contextmanager
-def torch_threads(n: int) -> Iterator[None]:
-    """Torch on ``n`` threads (as the recorded figures were made: the kernels' sums may differ
-    with the thread count), restored afterwards."""
-    before = torch.get_num_threads()
-    torch.set_num_threads(n)
-    try:
-        yield
-    finally:
-        torch.set_num_threads(before)
 
 
 def _same_cpu(result: dict[str, Any]) -> bool:
