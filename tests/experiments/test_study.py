@@ -18,6 +18,7 @@ import pytest
 import yaml
 
 from sumo_rl_drive.cli import build_parser, main
+from sumo_rl_drive.envs import ENVS
 from sumo_rl_drive.experiments.distill import DistillSpec
 from sumo_rl_drive.experiments.hyperparams import train_dir
 from sumo_rl_drive.experiments.local_runner import run_local
@@ -382,6 +383,18 @@ def test_shipped_study_files_load_and_resolve() -> None:
     cpu = specs["cpu"]
     assert set(cpu.tasks) == {CC, LK} and set(cpu.algos) == {"sac", "tqc", "dqn", "iqn"}
     assert len(cpu.runs()) == 24
+    every = specs["all-tasks-cpu"]  # issue 22's study: all eleven tasks, 3 seeds, the arms
+    assert list(every.tasks) == list(ENVS) and set(every.algos) == {"sac", "tqc", "iqn", "dqn"}
+    assert len(every.seeds) == 3 and every.hyperparameters == "cpu"
+    assert [a.name for a in every.arms] == [
+        "claims-ddpg-td3",
+        "claims-qrdqn",
+        "claims-double-dqn",
+        "students",
+        "students-navigation",
+    ]
+    assert all(a.teacher is not None for a in every.arms if a.name.startswith("students"))
+    assert len(every.runs()) == 132 and len(every.all_runs("runs")) == 162
 
 
 def test_ray_without_the_scale_extra_is_a_clear_error(
