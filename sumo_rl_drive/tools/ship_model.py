@@ -48,7 +48,7 @@ from sumo_rl_drive.experiments.pretrained import (
     models_dir,
     threshold,
 )
-from sumo_rl_drive.experiments.provenance import cpu_model, versions
+from sumo_rl_drive.experiments.provenance import versions
 from sumo_rl_drive.experiments.runfiles import RunPaths, write_json
 
 MAX_MODEL_BYTES = 5 * 1024 * 1024
@@ -310,7 +310,7 @@ def ship(
         "teacher": None if teacher is None else teacher.summary(),
         "threshold": {"method": method, "text": rule.describe(), "met": True},
         "trained_by": _trained_by(paths),
-        "evaluated_by": {**versions(), "cpu": cpu_model(), "eval_s": 0.0},
+        "evaluated_by": {**versions(), "eval_s": 0.0},
         "retrain": retrain_command(settings, None if method == "student" else policy.env_steps),
         "records": records,
         "env_kwargs": policy.env_kwargs(),
