@@ -25,12 +25,7 @@ def _row(table: Table, name: str, fig: dict[str, Any]) -> None:
 
 
 def _cmd_evaluate(args: argparse.Namespace) -> int:
-    from sumo_rl_drive.experiments.evaluation import (
-        eval_seeds,
-        evaluate_baseline,
-        make_eval_env,
-        run_episodes,
-    )
+    from sumo_rl_drive.experiments.evaluation import eval_seeds, evaluate_baseline
     from sumo_rl_drive.experiments.policy import load_run_policy
 
     if args.step is not None and not args.run:
@@ -51,11 +46,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
         default_episodes = 5
     episodes = args.episodes or default_episodes
     seeds = eval_seeds(episodes)
-    env = make_eval_env(policy.task, policy.action_type, **policy.env_kwargs())
-    try:
-        result = run_episodes(env, policy.act_fn(), seeds)
-    finally:
-        env.close()
+    result = policy.evaluate(seeds)
     table = Table(
         title=f"{policy.task}: {episodes} episodes, env seeds {seeds[0]}-{seeds[-1]}, "
         "deterministic policy"

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -12,7 +12,12 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from sumo_rl_drive.algos import ALGORITHMS
 from sumo_rl_drive.errors import SumoRlDriveError
-from sumo_rl_drive.experiments.evaluation import policy_act
+from sumo_rl_drive.experiments.evaluation import (
+    EvalResult,
+    make_eval_env,
+    policy_act,
+    run_episodes,
+)
 from sumo_rl_drive.experiments.runfiles import RunPaths, read_settings
 
 
@@ -51,6 +56,15 @@ class RunPolicy:
     def act_fn(self) -> Callable[[Any], Any]:
         """``act(obs) -> action`` for one env of the task with :attr:`action_type`."""
         return policy_act(self.model, self.normalizer)
+
+    def evaluate(self, seeds: Sequence[int]) -> EvalResult:
+        """The deterministic policy on one episode per seed, in the env it acts in (its own
+        action type, observation and scenario)."""
+        env = make_eval_env(self.task, self.action_type, **self.env_kwargs())
+        try:
+            return run_episodes(env, self.act_fn(), seeds)
+        finally:
+            env.close()
 
     def predict(
         self,

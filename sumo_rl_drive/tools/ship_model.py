@@ -35,8 +35,6 @@ from sumo_rl_drive.experiments.evaluation import (
     EvalResult,
     eval_seeds,
     evaluate_baseline,
-    make_eval_env,
-    run_episodes,
 )
 from sumo_rl_drive.experiments.policy import RunPolicy, load_run_policy, run_settings
 from sumo_rl_drive.experiments.pretrained import (
@@ -272,11 +270,7 @@ def ship(
     seeds = eval_seeds(episodes)
     threads = torch.get_num_threads()
     t0 = time.perf_counter()
-    env = make_eval_env(task, policy.action_type, **policy.env_kwargs())
-    try:
-        evaluation = run_episodes(env, policy.act_fn(), seeds)
-    finally:
-        env.close()
+    evaluation = policy.evaluate(seeds)
     baseline = evaluate_baseline(task, seeds, scenario=policy.scenario)
     teacher = None
     if method == "student" and str(settings["distill"]["teacher"]) == "baseline":

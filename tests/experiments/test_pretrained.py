@@ -18,7 +18,7 @@ from sumo_rl_drive import pretrained
 from sumo_rl_drive.algos.common.threads import torch_threads
 from sumo_rl_drive.cli import main
 from sumo_rl_drive.envs import ENVS, env_id
-from sumo_rl_drive.experiments.evaluation import eval_seeds, make_eval_env, run_episodes
+from sumo_rl_drive.experiments.evaluation import eval_seeds
 from sumo_rl_drive.experiments.policy import load_run_policy
 from sumo_rl_drive.experiments.pretrained import (
     CHECK_EPISODES,
@@ -110,12 +110,8 @@ def test_shipped_model_full_episodes_on_two_seeds(task: str) -> None:
     info = pretrained.info(task)
     policy = pretrained.load(task)
     seeds = tuple(info["evaluation"]["seeds"][:2])
-    env = make_eval_env(policy.task, policy.action_type, **policy.env_kwargs())
-    try:
-        with torch_threads(info["evaluation"]["torch_threads"]):
-            result = run_episodes(env, policy.act_fn(), seeds)
-    finally:
-        env.close()
+    with torch_threads(info["evaluation"]["torch_threads"]):
+        result = policy.evaluate(seeds)
     same = _same_cpu(info)
     for now, then in zip(result.details, info["evaluation"]["per_episode"], strict=False):
         assert now.seed == then["seed"] and now.terminated == then["terminated"]
