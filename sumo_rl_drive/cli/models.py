@@ -47,14 +47,7 @@ def _cmd_ship(args: argparse.Namespace) -> int:
 
     with torch_threads(args.threads):
         out = ship(args.run, args.episodes, args.step, args.root, args.records)
-    ev = out.evaluation
-    console.print(
-        f"shipped {out.folder} ({out.model_bytes / 2**20:.2f} MiB): reward/step "
-        f"{ev['mean_reward_per_step']:.3f}, terminations {ev['termination_rate']:.0%}, "
-        f"successes {ev['success_rate']:.0%} over {ev['episodes']} episodes (baseline "
-        f"{out.baseline['mean_reward_per_step']:.3f})",
-        markup=False, highlight=False, soft_wrap=True,
-    )  # fmt: skip
+    console.print(out.summary(), markup=False, highlight=False, soft_wrap=True)
     return 0
 
 

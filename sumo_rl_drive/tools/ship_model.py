@@ -65,6 +65,16 @@ class Shipped:
     evaluation: dict[str, Any]
     baseline: dict[str, Any]
 
+    def summary(self) -> str:
+        """One line: where it went, its size and its evaluation beside the baseline's."""
+        ev = self.evaluation
+        return (
+            f"shipped {self.folder} ({self.model_bytes / 2**20:.2f} MiB): reward/step "
+            f"{ev['mean_reward_per_step']:.3f}, terminations {ev['termination_rate']:.0%}, "
+            f"successes {ev['success_rate']:.0%} over {ev['episodes']} episodes (baseline "
+            f"{self.baseline['mean_reward_per_step']:.3f})"
+        )
+
 
 def _episodes_json(result: EvalResult) -> list[dict[str, Any]]:
     rows = []
@@ -354,13 +364,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     a = p.parse_args(argv)
     with torch_threads(a.threads):
         out = ship(a.run, a.episodes, a.step, a.root, a.records)
-    ev = out.evaluation
-    print(
-        f"shipped {out.folder} ({out.model_bytes / 2**20:.2f} MiB): reward/step "
-        f"{ev['mean_reward_per_step']:.3f}, terminations {ev['termination_rate']:.0%}, "
-        f"successes {ev['success_rate']:.0%} over {ev['episodes']} episodes (baseline "
-        f"{out.baseline['mean_reward_per_step']:.3f})"
-    )
+    print(out.summary())
     return 0
 
 
